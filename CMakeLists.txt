@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because CMake's FindHDF5 probes the HDF5 C compiler wrapper.
+project(rockdem VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# The contact loop is the whole cost of a run; tuning for the build machine is worth it because
+# rockdem is built where it runs (the README's quick start and CI both build from source).
+option(ROCKDEM_NATIVE "Tune for the build machine (-march=native)" ON)
+option(ROCKDEM_TESTS "Build the Catch2 test suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(ROCKDEM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
+
+file(GLOB ROCKDEM_LIB_SOURCES CONFIGURE_DEPENDS
+  framework/*.cpp contact_laws/*.cpp components/*.cpp components/*/*.cpp)
+add_library(rockdem_core STATIC ${ROCKDEM_LIB_SOURCES})
+target_include_directories(rockdem_core PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(rockdem_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} Threads::Threads)
+target_compile_definitions(rockdem_core PUBLIC
+  ROCKDEM_VERSION="${PROJECT_VERSION}"
+  ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+file(GLOB ROCKDEM_CLI_SOURCES CONFIGURE_DEPENDS framework/cli/*.cpp)
+add_executable(rockdem ${ROCKDEM_CLI_SOURCES})
+target_link_libraries(rockdem PRIVATE rockdem_core)
+
+if(ROCKDEM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,70 @@
+// `platen`: walls moved toward the specimen at a constant velocity, given directly or as a strain rate of
+// the specimen (then shared between the moving walls).
+#include <sstream>
+
+#include "components/controllers/wall_selection.hpp"
+#include "framework/errors.hpp"
+#include "framework/registry.hpp"
+
+namespace rockdem {
+
+namespace {
+
+class Platen final : public Controller {
+ public:
+  Platen(std::vector<std::string> walls, std::optional<double> velocity, std::optional<double> rate, std::string where)
+      : names_(std::move(walls)), velocity_(velocity), rate_(rate), where_(std::move(where)) {}
+
+  void begin(Scene& scene) override {
+    walls_ = resolve_walls(scene, names_, where_);
+    speed_ = velocity_ ? *velocity_ : 0;
+    if (rate_) {
+      // Extent across the first wall: the distance its stress is measured over the other way.
+      const Wall& w = scene.walls[walls_[0]];
+      double extent = 0;
+      if (scene.box.valid()) extent = std::abs(w.inward.x()) > 0.5 ? scene.box.width(scene.walls) : scene.box.height(scene.walls);
+      if (extent <= 0) throw ConfigError(where_ + ": strain_rate needs a box of four walls to measure the specimen");
+      speed_ = *rate_ * extent / double(walls_.size());
+    }
+    for (int w : walls_) scene.walls[w].velocity = speed_ * scene.walls[w].inward;
+  }
+  void apply(Scene&) override {}
+  void end(Scene& scene) override {
+    for (int w : walls_) scene.walls[w].velocity.setZero();
+  }
+  std::vector<std::string> wall_names() const override { return names_; }
+  std::string describe() const override {
+    std::ostringstream os;
+    os << "platen ";
+    for (const auto& n : names_) os << n << " ";
+    os << "at " << speed_ << " m/s";
+    return os.str();
+  }
+
+ private:
+  std::vector<std::string> names_;
+  std::optional<double> velocity_, rate_;
+  std::string where_;
+  std::vector<int> walls_;
+  double speed_ = 0;
+};
+
+}  // namespace
+
+void register_platen(Catalog& c) {
+  ParamTable t;
+  t.string_list("walls", "walls to move");
+  t.number("velocity", units::velocity, "speed of each wall toward the specimen (negative: away)").optional();
+  t.number("strain_rate", units::rate, "specimen strain rate, shared between the walls").optional();
+  c.controllers.add({"platen", "walls at constant velocity or strain rate", t,
+                     [](const Params& p, const BuildContext&) -> std::unique_ptr<Controller> {
+                       if (p.has("velocity") == p.has("strain_rate"))
+                         p.block().fail("give exactly one of velocity (m/s) or strain_rate (1/s)");
+                       std::optional<double> v, r;
+                       if (p.has("velocity")) v = p.num("velocity");
+                       if (p.has("strain_rate")) r = p.num("strain_rate");
+                       return std::make_unique<Platen>(p.list("walls"), v, r, p.node("walls").where() + ": " + p.block().path() + ".walls");
+                     }});
+}
+
+}  // namespace rockdem

@@ -1,0 +1,17 @@
+#include "framework/registry.hpp"
+
+namespace rockdem {
+
+void register_radius_expansion(Catalog& c);
+void register_from_file(Catalog& c);
+void register_hex_lattice(Catalog& c);
+void register_load(Catalog& c);
+
+void register_packers(Catalog& c) {
+  register_radius_expansion(c);
+  register_from_file(c);
+  register_hex_lattice(c);
+  register_load(c);
+}
+
+}  // namespace rockdem

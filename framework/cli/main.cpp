@@ -1,0 +1,173 @@
+// rockdem command line: run, check, list, bench. Exit status 0 success, 1 the simulation failed, 2 bad input.
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "framework/errors.hpp"
+#include "framework/scenario.hpp"
+
+using namespace rockdem;
+
+namespace {
+
+const char* usage =
+    "usage:\n"
+    "  rockdem run SCENARIO [--out DIR] [--set key.path=value]... [--threads N] [--quiet]\n"
+    "  rockdem check SCENARIO [--set key.path=value]...\n"
+    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder\n"
+    "  rockdem bench [SCENARIO] [--json] [--set key.path=value]... [--threads N]\n";
+
+struct Args {
+  std::string command, scenario, out, kind;
+  std::vector<std::string> sets;
+  int threads = 1;
+  bool quiet = false, json = false;
+};
+
+[[noreturn]] void bad_usage(const std::string& msg) {
+  std::fprintf(stderr, "rockdem: %s\n%s", msg.c_str(), usage);
+  std::exit(2);
+}
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  if (argc < 2) bad_usage("no command given");
+  a.command = argv[1];
+  for (int i = 2; i < argc; ++i) {
+    std::string s = argv[i];
+    auto value = [&](const char* flag) -> std::string {
+      if (i + 1 >= argc) bad_usage(std::string(flag) + " needs a value");
+      return argv[++i];
+    };
+    if (s == "--out") a.out = value("--out");
+    else if (s == "--set") a.sets.push_back(value("--set"));
+    else if (s.starts_with("--set=")) a.sets.push_back(s.substr(6));
+    else if (s == "--threads") {
+      std::string v = value("--threads");
+      try {
+        a.threads = std::stoi(v);
+      } catch (...) {
+        bad_usage("--threads expects a whole number, got '" + v + "'");
+      }
+      if (a.threads < 1) bad_usage("--threads must be at least 1");
+    } else if (s == "--quiet") a.quiet = true;
+    else if (s == "--json") a.json = true;
+    else if (s.starts_with("--")) bad_usage("unknown option " + s);
+    else if (a.scenario.empty()) a.scenario = s;
+    else bad_usage("unexpected argument " + s);
+  }
+  return a;
+}
+
+void print_table(const std::string& title, const std::string& summary, const ParamTable& t) {
+  std::cout << "### " << title << "\n";
+  if (!summary.empty()) std::cout << summary << "\n";
+  std::cout << "\n" << t.markdown() << "\n";
+}
+
+int cmd_list(const std::string& kind) {
+  const Catalog& c = Catalog::get();
+  bool any = false;
+  auto want = [&](const char* k) {
+    bool w = kind.empty() || kind == k;
+    any = any || w;
+    return w;
+  };
+  if (want("scenario")) {
+    print_table("scenario (top level)", "", scenario_table());
+    print_table("material", "", material_table());
+    print_table("integration", "", integration_table());
+    print_table("neighbor", "", neighbor_table());
+    print_table("phase", "", phase_table());
+    print_table("phase.stop", "", StopRule::table());
+  }
+  auto list = [&](const char* k, const auto& reg, const char* selector) {
+    if (!want(k)) return;
+    for (const auto& e : reg.entries)
+      print_table(std::string(k) + " `" + e.name + "` (" + selector + ": " + e.name + ")", e.summary, e.table);
+  };
+  list("packer", c.packers, "packer");
+  list("contact_law", c.contact_laws, "name");
+  list("controller", c.controllers, "kind");
+  list("recorder", c.recorders, "kind");
+  if (!any) bad_usage("unknown kind '" + kind + "'");
+  return 0;
+}
+
+std::string default_bench() { return std::string(ROCKDEM_SOURCE_DIR) + "/scenarios/bench/granular_10k.yaml"; }
+
+int cmd_bench(const Args& a) {
+  std::string path = a.scenario.empty() ? default_bench() : a.scenario;
+  Scenario sc = Scenario::build(ConfigTree::load_file(path, a.sets));
+  RunOptions opt;
+  opt.quiet = a.json || a.quiet;
+  opt.threads = a.threads;
+  RunResult r = sc.run(opt);
+  const double us = r.phase_seconds * 1e6 / (double(r.particles) * double(r.phase_steps));
+  if (a.json) {
+    std::printf("{\"scenario\": \"%s\", \"particles\": %zu, \"contacts\": %zu, \"steps\": %llu, "
+                "\"wall_seconds\": %.6f, \"us_per_particle_step\": %.6f, \"threads\": %d",
+                sc.name().c_str(), r.particles, r.contacts, (unsigned long long)r.phase_steps, r.phase_seconds, us,
+                a.threads);
+    for (const auto& st : r.stages) std::printf(", \"seconds_%s\": %.6f", st.name, st.seconds);
+    std::printf("}\n");
+  } else {
+    std::printf("scenario            %s\nparticles           %zu\ncontacts            %zu\nsteps               %llu\n"
+                "wall seconds        %.3f\nus per particle-step %.4f\nthreads             %d\n",
+                sc.name().c_str(), r.particles, r.contacts, (unsigned long long)r.phase_steps, r.phase_seconds, us,
+                a.threads);
+    for (const auto& st : r.stages)
+      std::printf("  stage %-12s %.3f s (%.1f %%)\n", st.name, st.seconds, 100 * st.seconds / r.phase_seconds);
+  }
+  return 0;
+}
+
+int cmd_run(const Args& a) {
+  if (a.scenario.empty()) bad_usage("run needs a scenario file");
+  Scenario sc = Scenario::build(ConfigTree::load_file(a.scenario, a.sets));
+  RunOptions opt;
+  opt.quiet = a.quiet;
+  opt.threads = a.threads;
+  opt.out_dir = a.out.empty() ? [&] {
+    std::string base = "runs/" + sc.name();
+    std::string dir = base;
+    for (int k = 2; std::filesystem::exists(dir); ++k) dir = base + "-" + std::to_string(k);
+    return dir;
+  }() : a.out;
+  RunResult r = sc.run(opt);
+  if (!a.quiet)
+    std::fprintf(stderr, "run folder: %s (%llu steps, %.1f s)\n", r.run_dir.c_str(),
+                 (unsigned long long)r.phase_steps, r.phase_seconds);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a = parse_args(argc, argv);
+  try {
+    if (a.command == "run") return cmd_run(a);
+    if (a.command == "check") {
+      if (a.scenario.empty()) bad_usage("check needs a scenario file");
+      Scenario::build(ConfigTree::load_file(a.scenario, a.sets));
+      std::printf("%s: ok\n", a.scenario.c_str());
+      return 0;
+    }
+    if (a.command == "list") return cmd_list(a.scenario);
+    if (a.command == "bench") return cmd_bench(a);
+    if (a.command == "--help" || a.command == "-h" || a.command == "help") {
+      std::printf("%s", usage);
+      return 0;
+    }
+    bad_usage("unknown command '" + a.command + "'");
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const SimulationError& e) {
+    std::fprintf(stderr, "rockdem: simulation failed: %s\n", e.what());
+    return 1;
+  }
+}

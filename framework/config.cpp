@@ -1,0 +1,392 @@
+#include "framework/config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "framework/errors.hpp"
+
+namespace rockdem {
+
+namespace {
+
+std::string join_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+const char* type_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "a scalar";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "nothing";
+  }
+}
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+ConfigNode ConfigNode::child(const std::string& key) const {
+  // A mutable handle, so that a default written into a missing child lands in the resolved tree.
+  YAML::Node handle = node_;
+  YAML::Node c = node_.IsMap() ? handle[key] : YAML::Node(YAML::NodeType::Undefined);
+  ConfigNode out(c, src_, join_path(path_, key));
+  out.mark_ = (c.IsDefined() && c.Mark().line >= 0) ? c.Mark() : mark_;
+  return out;
+}
+
+ConfigNode ConfigNode::at(size_t index) const {
+  YAML::Node handle = node_;
+  YAML::Node c = handle[index];
+  ConfigNode out(c, src_, path_ + "[" + std::to_string(index) + "]");
+  out.mark_ = c.Mark().line >= 0 ? c.Mark() : mark_;
+  return out;
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+std::string ConfigNode::where() const {
+  // A value that came from --set is reported as such: it has no line in the file.
+  for (const auto& [key, text] : src_->overrides) {
+    if (path_ == key || path_.starts_with(key + ".") || path_.starts_with(key + "["))
+      return src_->file + ": --set " + key + "=" + text;
+  }
+  if (mark_.line < 0) return src_->file;
+  return src_->file + ":" + std::to_string(mark_.line + 1) + ":" + std::to_string(mark_.column + 1);
+}
+
+void ConfigNode::fail(const std::string& message) const {
+  std::string key = path_.empty() ? "(top level)" : path_;
+  throw ConfigError(where() + ": " + key + ": " + message);
+}
+
+std::string ConfigNode::as_string() const {
+  if (!defined()) fail("missing, expected a string");
+  if (!node_.IsScalar()) fail(std::string("is ") + type_name(node_) + ", expected a string");
+  return node_.Scalar();
+}
+
+double ConfigNode::as_number(const units::Dim& dim) const {
+  if (!defined()) fail("missing, expected a number in " + units::si_name(dim));
+  if (!node_.IsScalar()) fail(std::string("is ") + type_name(node_) + ", expected a number in " + units::si_name(dim));
+  bool has_unit = false;
+  units::Quantity q;
+  try {
+    q = units::parse(node_.Scalar(), has_unit);
+  } catch (const std::invalid_argument& e) {
+    fail("'" + node_.Scalar() + "': " + e.what() + " (expected a quantity in " + units::si_name(dim) + ")");
+  }
+  if (has_unit && !(q.dim == dim))
+    fail("'" + node_.Scalar() + "' has dimension " + units::si_name(q.dim) + ", expected " + units::si_name(dim));
+  if (!std::isfinite(q.value)) fail("'" + node_.Scalar() + "' is not a finite number");
+  return q.value;
+}
+
+int64_t ConfigNode::as_integer() const {
+  if (!defined() || !node_.IsScalar()) fail("expected a whole number");
+  const std::string& s = node_.Scalar();
+  try {
+    size_t used = 0;
+    // Accept 1e5-style whole numbers: step counts are often written that way.
+    double d = std::stod(s, &used);
+    if (used != s.size() || d != std::floor(d) || std::abs(d) > 9.0e15) throw std::invalid_argument(s);
+    return static_cast<int64_t>(d);
+  } catch (const std::exception&) {
+    fail("'" + s + "' is not a whole number");
+  }
+}
+
+bool ConfigNode::as_bool() const {
+  if (!defined() || !node_.IsScalar()) fail("expected true or false");
+  const std::string& s = node_.Scalar();
+  if (s == "true" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "no" || s == "off") return false;
+  fail("'" + s + "' is not true or false");
+}
+
+// ---------------------------------------------------------------------------------------------------------
+
+ConfigNode ConfigTree::from_yaml(YAML::Node root, const std::string& label) {
+  auto src = std::make_shared<SourceInfo>();
+  src->file = label;
+  ConfigNode n(root, src, "");
+  n.mark_ = root.Mark();
+  return n;
+}
+
+ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std::string>& sets) {
+  auto src = std::make_shared<SourceInfo>();
+  src->file = path;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ConfigError(path + ": cannot open scenario file: " +
+                      (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open scenario file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": (yaml): malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap())
+    throw ConfigError(path + ":1:1: (top level): a scenario must be a map of keys, found " +
+                      std::string(root.IsNull() ? "an empty file" : type_name(root)));
+
+  for (const std::string& s : sets) {
+    auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError(path + ": --set " + s + ": expected key.path=value");
+    std::string key = s.substr(0, eq), text = s.substr(eq + 1);
+    YAML::Node value;
+    try {
+      value = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(path + ": --set " + s + ": value is not valid YAML: " + e.msg);
+    }
+    // Walk the dotted path; list elements are addressed by their index ("phases.1.stop.steps").
+    YAML::Node cur = root;
+    std::string walked;
+    size_t start = 0;
+    while (true) {
+      auto dot = key.find('.', start);
+      std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      bool last = dot == std::string::npos;
+      if (part.empty()) throw ConfigError(path + ": --set " + s + ": empty key in path");
+      if (cur.IsSequence()) {
+        size_t idx = 0;
+        try {
+          idx = std::stoul(part);
+        } catch (...) {
+          throw ConfigError(path + ": --set " + s + ": '" + walked + "' is a list, expected an index");
+        }
+        if (idx >= cur.size())
+          throw ConfigError(path + ": --set " + s + ": index " + part + " is past the end of '" + walked + "'");
+        if (last) {
+          cur[idx] = value;
+          break;
+        }
+        YAML::Node next = cur[idx];
+        cur.reset(next);
+      } else {
+        if (!cur.IsMap() && !cur.IsNull()) throw ConfigError(path + ": --set " + s + ": '" + walked + "' is not a map");
+        if (last) {
+          cur[part] = value;
+          break;
+        }
+        YAML::Node next = cur[part];
+        cur.reset(next);
+      }
+      walked = join_path(walked, part);
+      start = dot + 1;
+    }
+    // Paths in error messages use [i] for list elements.
+    std::string shown;
+    std::istringstream parts(key);
+    std::string part;
+    while (std::getline(parts, part, '.')) {
+      bool index = !part.empty() && std::all_of(part.begin(), part.end(), ::isdigit);
+      shown = index ? shown + "[" + part + "]" : join_path(shown, part);
+    }
+    src->overrides[shown] = text;
+  }
+  ConfigNode n(root, src, "");
+  n.mark_ = root.Mark();
+  return n;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+
+std::string ParamSpec::unit_text() const {
+  if (type == ParamType::number) return units::si_name(dim);
+  return "";
+}
+
+std::string ParamSpec::default_text() const {
+  if (!default_value) return optional ? "(none)" : "required";
+  const YAML::Node& d = *default_value;
+  if (d.IsSequence()) {
+    std::string s = "[";
+    for (size_t i = 0; i < d.size(); ++i) s += (i ? ", " : "") + d[i].Scalar();
+    return s + "]";
+  }
+  return d.Scalar();
+}
+
+std::string ParamSpec::range_text() const {
+  if (!choices.empty()) {
+    std::string s;
+    for (size_t i = 0; i < choices.size(); ++i) s += (i ? " | " : "") + choices[i];
+    return s;
+  }
+  if (!min && !max) return "";
+  std::string s;
+  if (min) s += (min_exclusive ? "> " : ">= ") + format_number(*min);
+  if (min && max) s += ", ";
+  if (max) s += (max_exclusive ? "< " : "<= ") + format_number(*max);
+  return s;
+}
+
+ParamSpec& ParamBuilder::spec() { return table_.specs()[index_]; }
+ParamBuilder& ParamBuilder::def(double v) { spec().default_value = YAML::Node(format_number(v)); return *this; }
+ParamBuilder& ParamBuilder::def(int64_t v) { spec().default_value = YAML::Node(std::to_string(v)); return *this; }
+ParamBuilder& ParamBuilder::def(bool v) { spec().default_value = YAML::Node(v ? "true" : "false"); return *this; }
+ParamBuilder& ParamBuilder::def(const char* v) { spec().default_value = YAML::Node(std::string(v)); return *this; }
+ParamBuilder& ParamBuilder::def_list(const std::vector<std::string>& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (const auto& s : v) n.push_back(s);
+  spec().default_value = n;
+  return *this;
+}
+ParamBuilder& ParamBuilder::optional() { spec().optional = true; return *this; }
+ParamBuilder& ParamBuilder::min(double v, bool exclusive) { spec().min = v; spec().min_exclusive = exclusive; return *this; }
+ParamBuilder& ParamBuilder::max(double v, bool exclusive) { spec().max = v; spec().max_exclusive = exclusive; return *this; }
+
+ParamBuilder ParamTable::add(ParamSpec s) {
+  specs_.push_back(std::move(s));
+  return ParamBuilder(*this, specs_.size() - 1);
+}
+ParamBuilder ParamTable::number(const std::string& n, units::Dim d, const std::string& m) {
+  return add({.name = n, .type = ParamType::number, .meaning = m, .dim = d});
+}
+ParamBuilder ParamTable::integer(const std::string& n, const std::string& m) {
+  return add({.name = n, .type = ParamType::integer, .meaning = m});
+}
+ParamBuilder ParamTable::boolean(const std::string& n, const std::string& m) {
+  return add({.name = n, .type = ParamType::boolean, .meaning = m});
+}
+ParamBuilder ParamTable::choice(const std::string& n, std::vector<std::string> c, const std::string& m) {
+  return add({.name = n, .type = ParamType::choice, .meaning = m, .choices = std::move(c)});
+}
+ParamBuilder ParamTable::string(const std::string& n, const std::string& m) {
+  return add({.name = n, .type = ParamType::string, .meaning = m});
+}
+ParamBuilder ParamTable::string_list(const std::string& n, const std::string& m) {
+  return add({.name = n, .type = ParamType::string_list, .meaning = m});
+}
+ParamBuilder ParamTable::block(const std::string& n, const std::string& m) {
+  return add({.name = n, .type = ParamType::block, .meaning = m});
+}
+ParamBuilder ParamTable::block_list(const std::string& n, const std::string& m) {
+  return add({.name = n, .type = ParamType::block_list, .meaning = m});
+}
+
+Params ParamTable::read(ConfigNode node, const std::vector<std::string>& selectors) const {
+  if (!node.defined()) {
+    node.yaml() = YAML::Node(YAML::NodeType::Map);
+  } else if (!node.is_map()) {
+    node.fail("expected a map of parameters");
+  }
+  Params out;
+  out.block_ = node;
+  for (const std::string& key : node.keys()) {
+    bool known = std::find(selectors.begin(), selectors.end(), key) != selectors.end();
+    for (const auto& s : specs_) known = known || s.name == key;
+    if (!known) {
+      std::string names;
+      for (const auto& s : specs_) names += (names.empty() ? "" : ", ") + s.name;
+      node.child(key).fail("unknown key, expected one of: " + names);
+    }
+  }
+  for (const auto& s : specs_) {
+    ConfigNode v = node.child(s.name);
+    if (!v.defined()) {
+      if (s.default_value) {
+        node.yaml()[s.name] = YAML::Clone(*s.default_value);
+        v = node.child(s.name);
+      } else if (s.optional) {
+        continue;
+      } else {
+        v.fail("missing required key (" + s.meaning + ")");
+      }
+    }
+    out.nodes_[s.name] = v;
+    switch (s.type) {
+      case ParamType::number: {
+        double x = v.as_number(s.dim);
+        if (s.min && (x < *s.min || (s.min_exclusive && x == *s.min)))
+          v.fail("value " + format_number(x) + " " + units::si_name(s.dim) + " is out of range, expected " + s.range_text());
+        if (s.max && (x > *s.max || (s.max_exclusive && x == *s.max)))
+          v.fail("value " + format_number(x) + " " + units::si_name(s.dim) + " is out of range, expected " + s.range_text());
+        out.values_[s.name] = x;
+        break;
+      }
+      case ParamType::integer: {
+        int64_t x = v.as_integer();
+        if ((s.min && x < *s.min) || (s.max && x > *s.max))
+          v.fail("value " + std::to_string(x) + " is out of range, expected " + s.range_text());
+        out.values_[s.name] = x;
+        break;
+      }
+      case ParamType::boolean: out.values_[s.name] = v.as_bool(); break;
+      case ParamType::string: out.values_[s.name] = v.as_string(); break;
+      case ParamType::choice: {
+        std::string x = v.as_string();
+        if (std::find(s.choices.begin(), s.choices.end(), x) == s.choices.end())
+          v.fail("'" + x + "' is not allowed, expected one of: " + s.range_text());
+        out.values_[s.name] = x;
+        break;
+      }
+      case ParamType::string_list: {
+        std::vector<std::string> xs;
+        if (v.is_scalar()) {
+          xs.push_back(v.as_string());
+        } else if (v.is_sequence()) {
+          for (size_t i = 0; i < v.size(); ++i) xs.push_back(v.at(i).as_string());
+        } else {
+          v.fail("expected a name or a list of names");
+        }
+        out.values_[s.name] = xs;
+        break;
+      }
+      case ParamType::block:
+        if (!v.is_map()) v.fail("expected a map");
+        break;
+      case ParamType::block_list:
+        if (!v.is_sequence()) v.fail("expected a list");
+        break;
+    }
+  }
+  return out;
+}
+
+std::string ParamTable::markdown() const {
+  std::string s = "| name | meaning | unit | default | range |\n|---|---|---|---|---|\n";
+  for (const auto& p : specs_)
+    s += "| " + p.name + " | " + p.meaning + " | " + p.unit_text() + " | " + p.default_text() + " | " + p.range_text() + " |\n";
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+
+bool Params::has(const std::string& n) const {
+  auto it = values_.find(n);
+  return it != values_.end() && !std::holds_alternative<std::monostate>(it->second);
+}
+double Params::num(const std::string& n) const { return std::get<double>(values_.at(n)); }
+int64_t Params::integer(const std::string& n) const { return std::get<int64_t>(values_.at(n)); }
+bool Params::flag(const std::string& n) const { return std::get<bool>(values_.at(n)); }
+const std::string& Params::str(const std::string& n) const { return std::get<std::string>(values_.at(n)); }
+const std::vector<std::string>& Params::list(const std::string& n) const {
+  return std::get<std::vector<std::string>>(values_.at(n));
+}
+ConfigNode Params::node(const std::string& n) const {
+  auto it = nodes_.find(n);
+  return it != nodes_.end() ? it->second : block_.child(n);
+}
+
+}  // namespace rockdem

@@ -1,0 +1,330 @@
+#pragma once
+// The forces stage. `ContactModel` is the one place where the law is type-erased: the registry hands the
+// simulation a ContactForces<Law>, whose loops are compiled for that law. Per-contact state lives in plain
+// arrays beside the sorted pair list and survives neighbour-list rebuilds by a merge.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact_laws/law.hpp"
+#include "framework/neighbor.hpp"
+#include "framework/scene.hpp"
+
+namespace rockdem {
+
+// Sums over touching contacts, for measurements (computed only when something records or tests them).
+struct ContactSums {
+  size_t particle_contacts = 0, wall_contacts = 0;
+  double sum_force = 0;             // Σ |f| over touching contacts
+  double stress[2][2] = {{0, 0}, {0, 0}};  // Σ over particles Σ contacts (x_c − x_p) ⊗ f_c, compression positive
+  double strain_energy = 0;
+};
+
+// Raw per-contact state, for saving and loading (fields are the law's State members, in order).
+struct ContactStateBlock {
+  std::string law;
+  std::vector<std::string> fields;
+  std::vector<uint32_t> first, second;
+  std::vector<double> values;  // size() × fields.size()
+};
+
+class ContactModel {
+ public:
+  virtual ~ContactModel() = default;
+  virtual std::string law_name() const = 0;
+  virtual bool needs_rotation() const = 0;
+  // Merge stored state into the new candidate lists (state of pairs that stay is kept).
+  virtual void sync(const NeighborList& nl) = 0;
+  virtual void compute(Scene& scene) = 0;
+  virtual ContactSums sums(const Scene& scene) const = 0;
+  // Largest stable step f·min √(m/Σk) over bodies, from the current candidate pairs.
+  virtual double critical_timestep(const Scene& scene) const = 0;
+  virtual ContactStateBlock save(bool walls) const = 0;
+  virtual void load(const ContactStateBlock& block, bool walls) = 0;
+};
+
+namespace detail {
+
+// Kinematics of the pair (i, j): returns false when the discs do not touch.
+inline bool particle_pair_kinematics(const Particles& p, uint32_t i, uint32_t j, double dt, Vec2& n,
+                                     ContactKinematics& k) {
+  Vec2 d = p.pos[j] - p.pos[i];
+  double dist2 = d.squaredNorm();
+  double rsum = p.radius[i] + p.radius[j];
+  if (dist2 >= rsum * rsum) {
+    k.overlap = rsum - std::sqrt(dist2);
+    n = dist2 > 0 ? Vec2(d / std::sqrt(dist2)) : Vec2(1, 0);
+    return false;
+  }
+  double dist = std::sqrt(dist2);
+  n = dist > 0 ? Vec2(d / dist) : Vec2(1, 0);
+  Vec2 s = perp(n);
+  Vec2 dv = p.vel[j] - p.vel[i];
+  k.overlap = rsum - dist;
+  k.vn = dv.dot(n);
+  k.vs = dv.dot(s) - p.omega[i] * p.radius[i] - p.omega[j] * p.radius[j];
+  k.omega_rel = p.omega[j] - p.omega[i];
+  k.dt = dt;
+  k.ri = p.radius[i];
+  k.rj = p.radius[j];
+  k.inv_mi = p.inv_mass[i];
+  k.inv_mj = p.inv_mass[j];
+  return true;
+}
+
+// Particle i against wall w: the wall is body j (no rotation, infinite mass), n points from particle to wall.
+inline bool wall_pair_kinematics(const Particles& p, const Wall& w, uint32_t i, double dt, Vec2& n,
+                                 ContactKinematics& k) {
+  Vec2 q = closest_on_segment(w.a, w.b, p.pos[i]);
+  Vec2 d = q - p.pos[i];
+  double dist2 = d.squaredNorm();
+  double r = p.radius[i];
+  double dist = std::sqrt(dist2);
+  n = dist > 0 ? Vec2(d / dist) : -w.inward;
+  k.overlap = r - dist;
+  Vec2 s = perp(n);
+  Vec2 dv = w.velocity - p.vel[i];
+  k.vn = dv.dot(n);
+  k.vs = dv.dot(s) - p.omega[i] * r;
+  k.omega_rel = -p.omega[i];
+  k.dt = dt;
+  k.ri = r;
+  k.rj = 0;
+  k.inv_mi = p.inv_mass[i];
+  k.inv_mj = 0;
+  return dist2 < r * r;
+}
+
+}  // namespace detail
+
+template <class Law>
+class ContactForces final : public ContactModel {
+ public:
+  using State = typename Law::State;
+  static constexpr size_t nfields = sizeof(State) / sizeof(double);
+  static_assert(sizeof(State) == nfields * sizeof(double), "law state must be plain doubles");
+
+  ContactForces(typename Law::Params pp, typename Law::Params pw) : pp_(pp), pw_(pw) {}
+
+  std::string law_name() const override { return Law::name; }
+  bool needs_rotation() const override { return Law::needs_rotation(pp_) || Law::needs_rotation(pw_); }
+
+  void sync(const NeighborList& nl) override {
+    merge(pairs_, state_, nl.particle_pairs());
+    merge(wall_pairs_, wall_state_, nl.wall_pairs());
+  }
+
+  void compute(Scene& scene) override {
+    Particles& p = scene.particles;
+    const double dt = scene.dt;
+    const uint32_t* fi = pairs_.first.data();
+    const uint32_t* fj = pairs_.second.data();
+    State* st = state_.data();
+    Vec2* force = p.force.data();
+    double* torque = p.torque.data();
+    const size_t nc = pairs_.size();
+    for (size_t c = 0; c < nc; ++c) {
+      const uint32_t i = fi[c], j = fj[c];
+      Vec2 n;
+      ContactKinematics k;
+      if (!detail::particle_pair_kinematics(p, i, j, dt, n, k)) {
+        if (!Law::acts_apart(st[c])) {
+          Law::separate(st[c]);
+          continue;
+        }
+        fill_apart(p, i, j, dt, n, k);
+      }
+      const ContactForce f = Law::force(k, st[c], pp_);
+      const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
+      force[j] += fj_vec;
+      force[i] -= fj_vec;
+      torque[i] += -k.ri * f.fs - f.moment;
+      torque[j] += -k.rj * f.fs + f.moment;
+    }
+    for (auto& w : scene.walls) {
+      w.force.setZero();
+      w.normal_stiffness = 0;
+      w.contacts = 0;
+    }
+    const size_t nw = wall_pairs_.size();
+    for (size_t c = 0; c < nw; ++c) {
+      Wall& w = scene.walls[wall_pairs_.first[c]];
+      const uint32_t i = wall_pairs_.second[c];
+      Vec2 n;
+      ContactKinematics k;
+      if (!detail::wall_pair_kinematics(p, w, i, dt, n, k)) {
+        if (!Law::acts_apart(wall_state_[c])) {
+          Law::separate(wall_state_[c]);
+          continue;
+        }
+      }
+      const ContactForce f = Law::force(k, wall_state_[c], pw_);
+      const Vec2 on_wall = f.fn * n + f.fs * perp(n);
+      w.force += on_wall;
+      w.normal_stiffness += Law::normal_stiffness(pw_, k);
+      ++w.contacts;
+      force[i] -= on_wall;
+      torque[i] += -k.ri * f.fs - f.moment;
+    }
+  }
+
+  ContactSums sums(const Scene& scene) const override {
+    const Particles& p = scene.particles;
+    ContactSums out;
+    auto add = [&](const Vec2& branch, const Vec2& f) {  // branch from a particle centre to the contact point
+      out.stress[0][0] -= branch.x() * f.x();
+      out.stress[0][1] -= branch.x() * f.y();
+      out.stress[1][0] -= branch.y() * f.x();
+      out.stress[1][1] -= branch.y() * f.y();
+    };
+    for (size_t c = 0; c < pairs_.size(); ++c) {
+      const uint32_t i = pairs_.first[c], j = pairs_.second[c];
+      Vec2 n;
+      ContactKinematics k{};
+      bool touching = detail::particle_pair_kinematics(p, i, j, scene.dt, n, k);
+      if (!touching && !Law::acts_apart(state_[c])) continue;
+      const State& s = state_[c];
+      Vec2 fj = force_vector(s, n);
+      ++out.particle_contacts;
+      out.sum_force += fj.norm();
+      add(p.radius[i] * n, -fj);
+      add(-p.radius[j] * n, fj);
+      k.ri = p.radius[i];
+      k.rj = p.radius[j];
+      out.strain_energy += Law::strain_energy(s, k, pp_);
+    }
+    for (size_t c = 0; c < wall_pairs_.size(); ++c) {
+      const Wall& w = scene.walls[wall_pairs_.first[c]];
+      const uint32_t i = wall_pairs_.second[c];
+      Vec2 n;
+      ContactKinematics k{};
+      bool touching = detail::wall_pair_kinematics(p, w, i, scene.dt, n, k);
+      if (!touching && !Law::acts_apart(wall_state_[c])) continue;
+      const State& s = wall_state_[c];
+      Vec2 on_wall = force_vector(s, n);
+      ++out.wall_contacts;
+      out.sum_force += on_wall.norm();
+      add(p.radius[i] * n, -on_wall);
+      k.ri = p.radius[i];
+      out.strain_energy += Law::strain_energy(s, k, pw_);
+    }
+    return out;
+  }
+
+  double critical_timestep(const Scene& scene) const override {
+    const Particles& p = scene.particles;
+    const size_t n = p.size();
+    std::vector<double> kt(n, 0.0), kr(n, 0.0);
+    for (size_t c = 0; c < pairs_.size(); ++c) {
+      const uint32_t i = pairs_.first[c], j = pairs_.second[c];
+      double kn = Law::max_normal_stiffness(pp_, p.radius[i], p.radius[j]);
+      double ks = Law::max_shear_stiffness(pp_, p.radius[i], p.radius[j]);
+      kt[i] += std::max(kn, ks);
+      kt[j] += std::max(kn, ks);
+      kr[i] += ks * p.radius[i] * p.radius[i];
+      kr[j] += ks * p.radius[j] * p.radius[j];
+    }
+    for (size_t c = 0; c < wall_pairs_.size(); ++c) {
+      const uint32_t i = wall_pairs_.second[c];
+      double kn = Law::max_normal_stiffness(pw_, p.radius[i], 0);
+      double ks = Law::max_shear_stiffness(pw_, p.radius[i], 0);
+      kt[i] += std::max(kn, ks);
+      kr[i] += ks * p.radius[i] * p.radius[i];
+    }
+    double best = 1e300;
+    bool rotation = needs_rotation();
+    for (size_t i = 0; i < n; ++i) {
+      // A particle with no neighbour yet will meet at least one: count one contact.
+      double k = std::max(kt[i], Law::max_normal_stiffness(pp_, p.radius[i], p.radius[i]));
+      best = std::min(best, std::sqrt(p.mass[i] / k));
+      if (rotation && kr[i] > 0) best = std::min(best, std::sqrt(p.inertia[i] / kr[i]));
+    }
+    return best;
+  }
+
+  ContactStateBlock save(bool walls) const override {
+    ContactStateBlock b;
+    b.law = Law::name;
+    for (const char* f : Law::state_fields) b.fields.push_back(f);
+    const PairList& pl = walls ? wall_pairs_ : pairs_;
+    const std::vector<State>& st = walls ? wall_state_ : state_;
+    b.first = pl.first;
+    b.second = pl.second;
+    b.values.resize(st.size() * nfields);
+    if (!st.empty()) std::memcpy(b.values.data(), st.data(), st.size() * sizeof(State));
+    return b;
+  }
+
+  void load(const ContactStateBlock& b, bool walls) override {
+    PairList& pl = walls ? wall_pairs_ : pairs_;
+    std::vector<State>& st = walls ? wall_state_ : state_;
+    pl.first = b.first;
+    pl.second = b.second;
+    st.resize(pl.size());
+    if (!st.empty()) std::memcpy(st.data(), b.values.data(), st.size() * sizeof(State));
+  }
+
+ private:
+  static Vec2 force_vector(const State& s, const Vec2& n) { return s.fn * n + s.fs * perp(n); }
+
+  // Bonded contacts act beyond touching; the pair kinematics then still needs velocities.
+  static void fill_apart(const Particles& p, uint32_t i, uint32_t j, double dt, const Vec2& n,
+                         ContactKinematics& k) {
+    Vec2 s = perp(n);
+    Vec2 dv = p.vel[j] - p.vel[i];
+    k.vn = dv.dot(n);
+    k.vs = dv.dot(s) - p.omega[i] * p.radius[i] - p.omega[j] * p.radius[j];
+    k.omega_rel = p.omega[j] - p.omega[i];
+    k.dt = dt;
+    k.ri = p.radius[i];
+    k.rj = p.radius[j];
+    k.inv_mi = p.inv_mass[i];
+    k.inv_mj = p.inv_mass[j];
+  }
+
+  // Keeps the state of pairs present in both lists; pairs whose law still acts apart (bonds) are kept even
+  // when they left the candidate list. Both lists are sorted, so one pass suffices.
+  static void merge(PairList& pairs, std::vector<State>& state, const PairList& fresh) {
+    PairList out;
+    std::vector<State> out_state;
+    out.first.reserve(fresh.size());
+    out.second.reserve(fresh.size());
+    out_state.reserve(fresh.size());
+    size_t a = 0, b = 0;
+    auto key = [](const PairList& l, size_t k) { return (uint64_t(l.first[k]) << 32) | l.second[k]; };
+    while (a < pairs.size() || b < fresh.size()) {
+      bool take_old = b == fresh.size() || (a < pairs.size() && key(pairs, a) < key(fresh, b));
+      bool take_new = a == pairs.size() || (b < fresh.size() && key(fresh, b) < key(pairs, a));
+      if (take_old) {
+        if (Law::acts_apart(state[a])) {
+          out.first.push_back(pairs.first[a]);
+          out.second.push_back(pairs.second[a]);
+          out_state.push_back(state[a]);
+        }
+        ++a;
+      } else if (take_new) {
+        out.first.push_back(fresh.first[b]);
+        out.second.push_back(fresh.second[b]);
+        out_state.push_back(State{});
+        ++b;
+      } else {
+        out.first.push_back(fresh.first[b]);
+        out.second.push_back(fresh.second[b]);
+        out_state.push_back(state[a]);
+        ++a;
+        ++b;
+      }
+    }
+    pairs = std::move(out);
+    state = std::move(out_state);
+  }
+
+  typename Law::Params pp_, pw_;
+  PairList pairs_, wall_pairs_;
+  std::vector<State> state_, wall_state_;
+};
+
+}  // namespace rockdem

@@ -1,0 +1,288 @@
+#include "framework/hdf5_io.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "framework/errors.hpp"
+
+namespace rockdem {
+
+namespace {
+
+struct H5Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class H5File {
+ public:
+  H5File(const std::string& path, bool write) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not stderr noise
+    id_ = write ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
+                : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id_ < 0) throw H5Error("cannot " + std::string(write ? "create" : "open") + " HDF5 file");
+  }
+  ~H5File() {
+    if (id_ >= 0) H5Fclose(id_);
+  }
+  hid_t id() const { return id_; }
+
+  void group(const std::string& name) {
+    hid_t g = H5Gcreate2(id_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) throw H5Error("cannot create group " + name);
+    H5Gclose(g);
+  }
+
+  template <class T>
+  void write(const std::string& name, const T* data, size_t rows, size_t cols = 1) {
+    hsize_t dims[2] = {rows, cols};
+    hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+    hid_t set = H5Dcreate2(id_, name.c_str(), type<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (set < 0) throw H5Error("cannot create dataset " + name);
+    if (rows * cols > 0 && H5Dwrite(set, type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+      throw H5Error("cannot write dataset " + name);
+    H5Dclose(set);
+    H5Sclose(space);
+  }
+
+  template <class T>
+  std::vector<T> read(const std::string& name, size_t cols = 1) const {
+    hid_t set = H5Dopen2(id_, name.c_str(), H5P_DEFAULT);
+    if (set < 0) throw H5Error("missing dataset " + name);
+    hid_t space = H5Dget_space(set);
+    hssize_t n = H5Sget_simple_extent_npoints(space);
+    std::vector<T> out(static_cast<size_t>(n));
+    if (n > 0 && H5Dread(set, type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+      throw H5Error("cannot read dataset " + name);
+    H5Sclose(space);
+    H5Dclose(set);
+    if (cols > 1 && out.size() % cols != 0) throw H5Error("dataset " + name + " has the wrong shape");
+    return out;
+  }
+
+  bool exists(const std::string& name) const { return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0; }
+
+  void attr(const std::string& obj, const std::string& name, double v) {
+    hid_t space = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate_by_name(id_, obj.c_str(), name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+    H5Aclose(a);
+    H5Sclose(space);
+  }
+  void attr(const std::string& obj, const std::string& name, const std::string& v) {
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, v.size() + 1);
+    hid_t space = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate_by_name(id_, obj.c_str(), name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, t, v.c_str());
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(t);
+  }
+  double attr_double(const std::string& obj, const std::string& name) const {
+    hid_t a = H5Aopen_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+    if (a < 0) throw H5Error("missing attribute " + obj + "/" + name);
+    double v = 0;
+    H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+    H5Aclose(a);
+    return v;
+  }
+  std::string attr_string(const std::string& obj, const std::string& name) const {
+    hid_t a = H5Aopen_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+    if (a < 0) throw H5Error("missing attribute " + obj + "/" + name);
+    hid_t t = H5Aget_type(a);
+    std::string v(H5Tget_size(t), '\0');
+    H5Aread(a, t, v.data());
+    H5Tclose(t);
+    H5Aclose(a);
+    while (!v.empty() && v.back() == '\0') v.pop_back();
+    return v;
+  }
+
+ private:
+  template <class T>
+  static hid_t type() {
+    if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+    else if constexpr (std::is_same_v<T, uint32_t>) return H5T_NATIVE_UINT32;
+    else if constexpr (std::is_same_v<T, uint64_t>) return H5T_NATIVE_UINT64;
+    else if constexpr (std::is_same_v<T, uint8_t>) return H5T_NATIVE_UINT8;
+    else static_assert(sizeof(T) == 0, "unsupported HDF5 element type");
+  }
+  hid_t id_ = -1;
+};
+
+// Names are joined with '\n' into one string attribute: simple, and readable from h5dump.
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? "\n" : "") + v[i];
+  return s;
+}
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  if (s.empty()) return out;
+  size_t start = 0;
+  while (true) {
+    size_t e = s.find('\n', start);
+    out.push_back(s.substr(start, e == std::string::npos ? std::string::npos : e - start));
+    if (e == std::string::npos) break;
+    start = e + 1;
+  }
+  return out;
+}
+
+void write_contacts(H5File& f, const std::string& g, const ContactStateBlock& b) {
+  f.group(g);
+  f.attr(g, "law", b.law);
+  f.attr(g, "fields", join(b.fields));
+  f.write(g + "/first", b.first.data(), b.first.size());
+  f.write(g + "/second", b.second.data(), b.second.size());
+  f.write(g + "/state", b.values.data(), b.first.size(), std::max<size_t>(1, b.fields.size()));
+}
+
+ContactStateBlock read_contacts(const H5File& f, const std::string& g) {
+  ContactStateBlock b;
+  b.law = f.attr_string(g, "law");
+  b.fields = split(f.attr_string(g, "fields"));
+  b.first = f.read<uint32_t>(g + "/first");
+  b.second = f.read<uint32_t>(g + "/second");
+  b.values = f.read<double>(g + "/state");
+  if (b.first.size() != b.second.size() || b.values.size() != b.first.size() * b.fields.size())
+    throw H5Error(g + " has inconsistent sizes");
+  return b;
+}
+
+}  // namespace
+
+void save_state(const std::string& path, const Simulation& sim) {
+  const std::string tmp = path + ".part";
+  try {
+    {
+      H5File f(tmp, true);
+      const Scene& s = sim.scene;
+      const Particles& p = s.particles;
+      const size_t n = p.size();
+      f.attr("/", "rockdem_version", std::string(ROCKDEM_VERSION));
+      f.attr("/", "time", s.time);
+      f.attr("/", "step", double(s.step));
+      f.attr("/", "dt", s.dt);
+      f.attr("/", "thickness", s.thickness);
+      f.attr("/", "seed", double(sim.seed));
+      f.attr("/", "group_names", join(s.group_names));
+      f.group("particles");
+      f.write("particles/position", p.pos.data()->data(), n, 2);
+      f.write("particles/velocity", p.vel.data()->data(), n, 2);
+      f.write("particles/force", p.force.data()->data(), n, 2);
+      f.write("particles/angle", p.angle.data(), n);
+      f.write("particles/angular_velocity", p.omega.data(), n);
+      f.write("particles/torque", p.torque.data(), n);
+      f.write("particles/radius", p.radius.data(), n);
+      f.write("particles/mass", p.mass.data(), n);
+      f.write("particles/inertia", p.inertia.data(), n);
+      f.write("particles/material", p.material.data(), n);
+      f.write("particles/groups", p.groups.data(), n);
+      f.write("particles/fixed", p.fixed.data(), n);
+      f.group("walls");
+      std::vector<std::string> names;
+      std::vector<double> ab, inward, vel, force;
+      for (const Wall& w : s.walls) {
+        names.push_back(w.name);
+        ab.insert(ab.end(), {w.a.x(), w.a.y(), w.b.x(), w.b.y()});
+        inward.insert(inward.end(), {w.inward.x(), w.inward.y()});
+        vel.insert(vel.end(), {w.velocity.x(), w.velocity.y()});
+        force.insert(force.end(), {w.force.x(), w.force.y()});
+      }
+      f.attr("walls", "names", join(names));
+      f.write("walls/endpoints", ab.data(), s.walls.size(), 4);
+      f.write("walls/inward_normal", inward.data(), s.walls.size(), 2);
+      f.write("walls/velocity", vel.data(), s.walls.size(), 2);
+      f.write("walls/force", force.data(), s.walls.size(), 2);
+      write_contacts(f, "contacts", sim.contacts->save(false));
+      write_contacts(f, "wall_contacts", sim.contacts->save(true));
+    }
+    std::filesystem::rename(tmp, path);
+  } catch (const std::exception& e) {
+    std::remove(tmp.c_str());
+    throw SimulationError(path + ": could not write the state: " + e.what());
+  }
+}
+
+void load_state(const std::string& path, Simulation& sim, std::string& note) {
+  try {
+    H5File f(path, false);
+    Scene& s = sim.scene;
+    Particles& p = s.particles;
+    auto pos = f.read<double>("particles/position", 2);
+    const size_t n = pos.size() / 2;
+    p = Particles();
+    p.resize(n);
+    auto vec2 = [&](const std::string& name, std::vector<Vec2>& out) {
+      auto raw = f.read<double>(name, 2);
+      if (raw.size() != 2 * n) throw H5Error(name + " has the wrong length");
+      for (size_t i = 0; i < n; ++i) out[i] = Vec2(raw[2 * i], raw[2 * i + 1]);
+    };
+    auto scalars = [&](const std::string& name, auto& out) {
+      auto raw = f.read<typename std::decay_t<decltype(out)>::value_type>(name);
+      if (raw.size() != n) throw H5Error(name + " has the wrong length");
+      out = std::move(raw);
+    };
+    vec2("particles/position", p.pos);
+    vec2("particles/velocity", p.vel);
+    vec2("particles/force", p.force);
+    scalars("particles/angle", p.angle);
+    scalars("particles/angular_velocity", p.omega);
+    scalars("particles/torque", p.torque);
+    scalars("particles/radius", p.radius);
+    scalars("particles/mass", p.mass);
+    scalars("particles/inertia", p.inertia);
+    scalars("particles/material", p.material);
+    scalars("particles/groups", p.groups);
+    scalars("particles/fixed", p.fixed);
+    s.time = f.attr_double("/", "time");
+    s.step = uint64_t(f.attr_double("/", "step"));
+    s.dt = f.attr_double("/", "dt");
+    s.group_names = split(f.attr_string("/", "group_names"));
+    auto names = split(f.attr_string("walls", "names"));
+    auto ab = f.read<double>("walls/endpoints");
+    auto inward = f.read<double>("walls/inward_normal");
+    auto vel = f.read<double>("walls/velocity");
+    auto force = f.read<double>("walls/force");
+    if (ab.size() != 4 * names.size() || inward.size() != 2 * names.size()) throw H5Error("walls are inconsistent");
+    s.walls.assign(names.size(), Wall{});
+    for (size_t w = 0; w < names.size(); ++w) {
+      Wall& wall = s.walls[w];
+      wall.name = names[w];
+      wall.a = Vec2(ab[4 * w], ab[4 * w + 1]);
+      wall.b = Vec2(ab[4 * w + 2], ab[4 * w + 3]);
+      wall.inward = Vec2(inward[2 * w], inward[2 * w + 1]);
+      wall.velocity = Vec2(vel[2 * w], vel[2 * w + 1]);
+      wall.force = Vec2(force[2 * w], force[2 * w + 1]);
+    }
+    for (const char* g : {"contacts", "wall_contacts"}) {
+      ContactStateBlock b = read_contacts(f, g);
+      if (b.law == sim.contacts->law_name()) {
+        sim.contacts->load(b, std::string(g) == "wall_contacts");
+      } else {
+        note = "contact state saved with law '" + b.law + "' is not used by law '" + sim.contacts->law_name() +
+               "': contacts start fresh";
+      }
+    }
+    if (s.thickness != f.attr_double("/", "thickness"))
+      note += (note.empty() ? "" : "; ") + std::string("thickness differs from the saved specimen's");
+  } catch (const H5Error& e) {
+    throw ConfigError(path + ": not a readable rockdem state file: " + e.what());
+  }
+}
+
+std::vector<std::string> read_wall_names(const std::string& path) {
+  try {
+    H5File f(path, false);
+    f.read<double>("particles/position", 2);
+    return split(f.attr_string("walls", "names"));
+  } catch (const H5Error& e) {
+    throw ConfigError(path + ": not a readable rockdem state file: " + e.what());
+  }
+}
+
+}  // namespace rockdem

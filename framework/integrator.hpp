@@ -1,0 +1,59 @@
+#pragma once
+// Explicit central differences (velocity Verlet with velocities half a step out of phase), with Cundall's
+// local non-viscous damping F_d = −α·|F|·sign(v) per degree of freedom. Fixed degrees of freedom keep their
+// imposed velocity.
+#include <algorithm>
+#include <cmath>
+
+#include "framework/particles.hpp"
+
+namespace rockdem {
+
+struct MotionStats {
+  double max_disp2 = 0;  // largest squared displacement since the neighbour list was built
+  double max_step2 = 0;  // largest squared displacement in this step (instability check)
+};
+
+inline double damped(double f, double v, double alpha) {
+  return f - alpha * std::abs(f) * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0));
+}
+
+template <bool Rotation>
+MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref) {
+  MotionStats st;
+  const size_t n = p.size();
+  Vec2* pos = p.pos.data();
+  Vec2* vel = p.vel.data();
+  const Vec2* force = p.force.data();
+  const double* inv_m = p.inv_mass.data();
+  const uint8_t* fixed = p.fixed.data();
+  for (size_t i = 0; i < n; ++i) {
+    Vec2 v = vel[i];
+    const Vec2 f = force[i];
+    if (fixed[i] == 0) {
+      v.x() += damped(f.x(), v.x(), alpha) * inv_m[i] * dt;
+      v.y() += damped(f.y(), v.y(), alpha) * inv_m[i] * dt;
+    } else {
+      if (!(fixed[i] & 1)) v.x() += damped(f.x(), v.x(), alpha) * inv_m[i] * dt;
+      if (!(fixed[i] & 2)) v.y() += damped(f.y(), v.y(), alpha) * inv_m[i] * dt;
+    }
+    vel[i] = v;
+    const Vec2 step = v * dt;
+    pos[i] += step;
+    st.max_step2 = std::max(st.max_step2, step.squaredNorm());
+    st.max_disp2 = std::max(st.max_disp2, (pos[i] - ref[i]).squaredNorm());
+  }
+  if constexpr (Rotation) {
+    double* omega = p.omega.data();
+    double* angle = p.angle.data();
+    const double* torque = p.torque.data();
+    const double* inv_i = p.inv_inertia.data();
+    for (size_t i = 0; i < n; ++i) {
+      if (!(fixed[i] & 4)) omega[i] += damped(torque[i], omega[i], alpha) * inv_i[i] * dt;
+      angle[i] += omega[i] * dt;
+    }
+  }
+  return st;
+}
+
+}  // namespace rockdem

@@ -1,0 +1,78 @@
+#include "framework/measure.hpp"
+
+#include <cmath>
+
+namespace rockdem {
+
+StrainReference StrainReference::of(const Scene& s) {
+  StrainReference r;
+  if (s.box.valid()) {
+    r.width = s.box.width(s.walls);
+    r.height = s.box.height(s.walls);
+    r.valid = true;
+  }
+  return r;
+}
+
+double wall_stress(const Scene& s, int wall) {
+  const Wall& w = s.walls[wall];
+  double length = s.box.valid() ? s.box.support_length(s.walls, wall) : (w.b - w.a).norm();
+  if (length <= 0) return 0;
+  return -w.force.dot(w.inward) / (length * s.thickness);
+}
+
+Measures measure(const Simulation& sim, const StrainReference& ref) {
+  const Scene& s = sim.scene;
+  const Particles& p = s.particles;
+  Measures m;
+  double area = 0;
+  if (s.box.valid()) {
+    m.box = true;
+    m.width = s.box.width(s.walls);
+    m.height = s.box.height(s.walls);
+    area = m.width * m.height;
+    if (ref.valid) {
+      m.axial_strain = (ref.height - m.height) / ref.height;
+      m.lateral_strain = (ref.width - m.width) / ref.width;
+      m.volumetric_strain = m.axial_strain + m.lateral_strain;
+    }
+    m.stress_left = wall_stress(s, s.box.left);
+    m.stress_right = wall_stress(s, s.box.right);
+    m.stress_bottom = wall_stress(s, s.box.bottom);
+    m.stress_top = wall_stress(s, s.box.top);
+    m.axial_stress = 0.5 * (m.stress_bottom + m.stress_top);
+    m.lateral_stress = 0.5 * (m.stress_left + m.stress_right);
+    m.deviator = m.axial_stress - m.lateral_stress;
+  } else if (p.size() > 0) {
+    Vec2 lo = p.pos[0], hi = p.pos[0];
+    for (size_t i = 0; i < p.size(); ++i) {
+      lo = lo.cwiseMin(Vec2(p.pos[i].array() - p.radius[i]));
+      hi = hi.cwiseMax(Vec2(p.pos[i].array() + p.radius[i]));
+    }
+    area = (hi - lo).prod();
+  }
+  ContactSums cs = sim.contacts->sums(s);
+  if (area > 0) {
+    double v = area * s.thickness;
+    m.sxx = cs.stress[0][0] / v;
+    m.syy = cs.stress[1][1] / v;
+    m.sxy = 0.5 * (cs.stress[0][1] + cs.stress[1][0]) / v;
+  }
+  m.contacts = cs.particle_contacts;
+  m.wall_contacts = cs.wall_contacts;
+  m.coordination = p.size() ? double(2 * cs.particle_contacts + cs.wall_contacts) / double(p.size()) : 0;
+  m.strain_energy = cs.strain_energy;
+  double ke = 0, unbalanced = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    ke += 0.5 * p.mass[i] * p.vel[i].squaredNorm() + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
+    unbalanced += p.force[i].norm();
+  }
+  m.kinetic_energy = ke;
+  size_t ncontacts = cs.particle_contacts + cs.wall_contacts;
+  m.unbalanced_ratio = (ncontacts > 0 && cs.sum_force > 0)
+                           ? (unbalanced / double(p.size())) / (cs.sum_force / double(ncontacts))
+                           : 1.0;  // nothing touches: not an equilibrium
+  return m;
+}
+
+}  // namespace rockdem

@@ -1,0 +1,34 @@
+#pragma once
+// What a run measures at a record or check step: boundary strains and stresses, the average stress tensor
+// from contacts, coordination, energies and the unbalanced-force ratio.
+#include <cstddef>
+
+#include "framework/simulation.hpp"
+
+namespace rockdem {
+
+struct StrainReference {
+  double width = 0, height = 0;
+  bool valid = false;
+  static StrainReference of(const Scene& s);
+};
+
+struct Measures {
+  bool box = false;
+  double width = 0, height = 0;
+  double axial_strain = 0, lateral_strain = 0, volumetric_strain = 0;  // compression positive
+  double stress_left = 0, stress_right = 0, stress_bottom = 0, stress_top = 0;  // compression positive, Pa
+  double axial_stress = 0, lateral_stress = 0, deviator = 0;
+  double sxx = 0, syy = 0, sxy = 0;  // average stress tensor from contacts, compression positive
+  size_t contacts = 0, wall_contacts = 0;
+  double coordination = 0;
+  double kinetic_energy = 0, strain_energy = 0;
+  double unbalanced_ratio = 0;
+};
+
+// Stress a wall carries, compression positive: −F·inward / (supported length · thickness).
+double wall_stress(const Scene& s, int wall);
+
+Measures measure(const Simulation& sim, const StrainReference& ref);
+
+}  // namespace rockdem

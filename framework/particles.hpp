@@ -1,0 +1,44 @@
+#pragma once
+// The particle store: one plain array per property, indexed by particle. Positions, velocities and forces are
+// arrays of 2-vectors because every contact reads both components together.
+#include <cstdint>
+#include <vector>
+
+#include "framework/vec.hpp"
+
+namespace rockdem {
+
+enum FixedDof : uint8_t { fix_x = 1, fix_y = 2, fix_rotation = 4 };
+
+struct Particles {
+  std::vector<Vec2> pos, vel, force;
+  std::vector<double> angle, omega, torque;
+  std::vector<double> radius, mass, inertia, inv_mass, inv_inertia;
+  std::vector<uint32_t> material;
+  std::vector<uint64_t> groups;  // bit g set: member of named group g
+  std::vector<uint8_t> fixed;    // FixedDof bits: that velocity is imposed, not integrated
+
+  size_t size() const { return pos.size(); }
+
+  void resize(size_t n) {
+    pos.resize(n, Vec2::Zero());
+    vel.resize(n, Vec2::Zero());
+    force.resize(n, Vec2::Zero());
+    for (auto* a : {&angle, &omega, &torque, &radius, &mass, &inertia, &inv_mass, &inv_inertia}) a->resize(n, 0.0);
+    material.resize(n, 0);
+    groups.resize(n, 0);
+    fixed.resize(n, 0);
+  }
+
+  void add(const Vec2& p, double r) {
+    size_t n = size();
+    resize(n + 1);
+    pos[n] = p;
+    radius[n] = r;
+  }
+
+  // Reorders every array by `order` (new index k takes old index order[k]).
+  void permute(const std::vector<uint32_t>& order);
+};
+
+}  // namespace rockdem

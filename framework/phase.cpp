@@ -1,0 +1,135 @@
+#include "framework/phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace rockdem {
+
+ParamTable StopRule::table() {
+  ParamTable t;
+  t.integer("steps", "stop after this many steps of the phase").optional().min(1);
+  t.number("time", units::time, "stop after this much simulated time").optional().above(0);
+  t.number("axial_strain", units::none, "stop when the axial strain (compression positive) reaches this").optional();
+  t.number("peak_drop", units::none, "stop when the deviatoric stress fell this fraction below its peak").optional().above(0).below(1);
+  t.number("equilibrium", units::none, "stop when mean unbalanced / mean contact force is below this").optional().above(0).below(1);
+  t.number("servo_tolerance", units::none, "with equilibrium: servo walls within this relative stress error").def(0.01).above(0);
+  t.integer("max_steps", "hard limit on the phase's steps").def(int64_t(10'000'000)).min(1);
+  t.integer("check_every", "steps between evaluations of the stop conditions").def(int64_t(100)).min(1);
+  return t;
+}
+
+StopRule StopRule::parse(const ConfigNode& node) {
+  Params p = table().read(node);
+  StopRule r;
+  if (p.has("steps")) r.steps = uint64_t(p.integer("steps"));
+  if (p.has("time")) r.time = p.num("time");
+  if (p.has("axial_strain")) r.axial_strain = p.num("axial_strain");
+  if (p.has("peak_drop")) r.peak_drop = p.num("peak_drop");
+  if (p.has("equilibrium")) r.equilibrium = p.num("equilibrium");
+  r.servo_tolerance = p.num("servo_tolerance");
+  r.max_steps = uint64_t(p.integer("max_steps"));
+  r.check_every = uint64_t(p.integer("check_every"));
+  if (!r.steps && !r.time && !r.axial_strain && !r.peak_drop && !r.equilibrium)
+    node.fail("a phase needs a stop condition: one of steps, time, axial_strain, peak_drop, equilibrium");
+  return r;
+}
+
+PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
+  Scene& scene = sim.scene;
+  std::vector<Controller*> controllers;
+  for (auto& c : phase.controllers) controllers.push_back(c.get());
+  const double saved_damping = scene.local_damping;
+  if (phase.local_damping) scene.local_damping = *phase.local_damping;
+
+  sim.begin_phase();
+  for (Controller* c : controllers) c->begin(scene);
+  const StrainReference ref = StrainReference::of(scene);
+  const uint64_t start_step = scene.step;
+  const double start_time = scene.time;
+  {
+    std::ostringstream os;
+    os << "phase " << phase.name << ": dt = " << scene.dt << " s, local damping " << scene.local_damping;
+    for (Controller* c : controllers) os << "; " << c->describe();
+    sim.log.line(os.str());
+  }
+  if (hooks.progress) hooks.progress->begin_phase(phase.name);
+
+  const StopRule& stop = phase.stop;
+  const bool needs_measures = stop.axial_strain || stop.peak_drop || stop.equilibrium;
+  double peak = -1e300;
+  PhaseOutcome out;
+  Measures m = measure(sim, ref);
+  for (Recorder* r : hooks.recorders) r->record(sim, phase.name, m);
+
+  while (true) {
+    sim.step(controllers);
+    const uint64_t n = scene.step - start_step;
+    bool record_now = false;
+    for (Recorder* r : hooks.recorders) record_now = record_now || n % r->interval() == 0;
+    const bool check_now = n % stop.check_every == 0;
+    if (record_now || (check_now && needs_measures)) m = measure(sim, ref);
+    if (record_now)
+      for (Recorder* r : hooks.recorders)
+        if (n % r->interval() == 0) r->record(sim, phase.name, m);
+
+    double fraction = -1;
+    if (stop.steps) fraction = std::max(fraction, double(n) / double(*stop.steps));
+    if (stop.time) fraction = std::max(fraction, (scene.time - start_time) / *stop.time);
+
+    std::string reason;
+    if (stop.steps && n >= *stop.steps) reason = "steps reached";
+    if (stop.time && scene.time - start_time >= *stop.time) reason = "time reached";
+    if (check_now && needs_measures) {
+      if (stop.axial_strain) {
+        fraction = std::max(fraction, m.axial_strain / *stop.axial_strain);
+        if (m.axial_strain >= *stop.axial_strain) reason = "axial strain reached";
+      }
+      if (stop.peak_drop) {
+        peak = std::max(peak, m.deviator);
+        if (peak > 0 && m.deviator <= (1 - *stop.peak_drop) * peak) reason = "stress fell below the peak";
+      }
+      if (stop.equilibrium && m.unbalanced_ratio < *stop.equilibrium) {
+        double err = 0;
+        for (Controller* c : controllers) err = std::max(err, c->relative_error(scene));
+        if (err <= stop.servo_tolerance) reason = "equilibrium";
+      }
+    }
+    if (reason.empty() && n >= stop.max_steps) {
+      reason = "max_steps reached before the stop condition";
+      out.reached_limit = true;
+    }
+    if (hooks.progress && (n & 255) == 0) hooks.progress->update(n, std::min(fraction, 1.0));
+    if (!reason.empty()) {
+      out.steps = n;
+      out.reason = reason;
+      break;
+    }
+  }
+  for (Controller* c : controllers) c->end(scene);
+  if (phase.zero_velocities) {
+    auto& p = scene.particles;
+    std::fill(p.vel.begin(), p.vel.end(), Vec2::Zero());
+    std::fill(p.omega.begin(), p.omega.end(), 0.0);
+  }
+  out.last = measure(sim, ref);
+  // Each recorder also gets the phase's last state, unless it was just recorded.
+  for (Recorder* r : hooks.recorders)
+      if (out.steps % r->interval() != 0) r->record(sim, phase.name, out.last);
+  if (hooks.progress) hooks.progress->end_phase(out.steps, out.reason);
+  {
+    std::ostringstream os;
+    os << "phase " << phase.name << ": ended after " << out.steps << " steps (" << out.reason
+       << "), t = " << scene.time << " s, unbalanced ratio " << out.last.unbalanced_ratio;
+    if (out.last.box)
+      os << ", axial strain " << out.last.axial_strain << ", stresses (axial, lateral) " << out.last.axial_stress
+         << ", " << out.last.lateral_stress << " Pa";
+    sim.log.line(os.str());
+    if (out.reached_limit) sim.log.warn("phase " + phase.name + " hit max_steps before its stop condition");
+  }
+  if (hooks.after) hooks.after(phase);
+  scene.local_damping = saved_damping;
+  return out;
+}
+
+}  // namespace rockdem

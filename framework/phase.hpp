@@ -1,0 +1,56 @@
+#pragma once
+// Phases: the scenario's sequence (pack, consolidate, load, …). Each has its own controllers and stop
+// condition; recorders are shared by the run. A phase ends when the first of its conditions is met.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/config.hpp"
+#include "framework/controller.hpp"
+#include "framework/progress.hpp"
+#include "framework/recorder.hpp"
+#include "framework/simulation.hpp"
+
+namespace rockdem {
+
+struct StopRule {
+  std::optional<uint64_t> steps;
+  std::optional<double> time;            // s of phase time
+  std::optional<double> axial_strain;    // compression positive
+  std::optional<double> peak_drop;       // stop once the deviator fell this fraction below its peak
+  std::optional<double> equilibrium;     // mean unbalanced force / mean contact force below this
+  double servo_tolerance = 0.01;         // with equilibrium: servo stresses within this relative error
+  uint64_t max_steps = 10'000'000;       // a limit, not a goal: reaching it is reported as such
+  uint64_t check_every = 100;
+
+  static ParamTable table();
+  static StopRule parse(const ConfigNode& node);
+};
+
+struct Phase {
+  std::string name;
+  std::vector<std::unique_ptr<Controller>> controllers;
+  StopRule stop;
+  std::optional<double> local_damping;  // overrides the run's setting for this phase
+  std::string save_specimen;            // file name in the run folder, or empty
+  bool zero_velocities = false;         // at the end: particles at rest (packers use it)
+};
+
+struct PhaseOutcome {
+  uint64_t steps = 0;
+  std::string reason;
+  bool reached_limit = false;  // ended at max_steps without its goal
+  Measures last;
+};
+
+struct PhaseHooks {
+  std::vector<Recorder*> recorders;
+  Progress* progress = nullptr;
+  std::function<void(const Phase&)> after;  // e.g. save the specimen
+};
+
+PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks);
+
+}  // namespace rockdem

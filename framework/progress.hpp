@@ -1,0 +1,25 @@
+#pragma once
+// Progress of a long run on stderr: a bar with phase, step, rate and time left on a terminal; plain lines
+// every few seconds otherwise (logs, CI).
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+namespace rockdem {
+
+class Progress {
+ public:
+  explicit Progress(bool enabled);
+  void begin_phase(const std::string& name);
+  // fraction in [0, 1] when the stop condition allows an estimate, negative otherwise.
+  void update(uint64_t phase_step, double fraction);
+  void end_phase(uint64_t phase_step, const std::string& reason);
+
+ private:
+  bool enabled_, tty_;
+  std::string phase_;
+  std::chrono::steady_clock::time_point start_, last_;
+  uint64_t start_step_ = 0;
+};
+
+}  // namespace rockdem

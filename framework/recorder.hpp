@@ -1,0 +1,23 @@
+#pragma once
+#include <string>
+
+#include "framework/measure.hpp"
+
+namespace rockdem {
+
+struct RunContext {
+  std::string run_dir;  // empty: nothing is written (bench, check)
+};
+
+// A recorder writes something every `interval()` steps; files go to the run folder under a temporary name
+// and are renamed by finish() once whole.
+class Recorder {
+ public:
+  virtual ~Recorder() = default;
+  virtual uint64_t interval() const = 0;
+  virtual void begin(const RunContext& ctx) = 0;
+  virtual void record(const Simulation& sim, const std::string& phase, const Measures& m) = 0;
+  virtual void finish() = 0;
+};
+
+}  // namespace rockdem

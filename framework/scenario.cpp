@@ -1,0 +1,254 @@
+#include "framework/scenario.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "framework/errors.hpp"
+#include "framework/hdf5_io.hpp"
+
+namespace rockdem {
+
+ParamTable scenario_table() {
+  ParamTable t;
+  t.string("name", "scenario name (default: the file name)").optional();
+  t.string("description", "free text").optional();
+  t.integer("seed", "seed of every random draw; same seed, same result").def(int64_t(1)).min(0);
+  t.number("thickness", units::length, "out-of-plane thickness of the 2D specimen").def(1.0).above(0);
+  t.string("rockdem_version", "version that wrote a resolved configuration (informational)").optional();
+  t.block("material", "particle material");
+  t.block("contact_law", "law of particle–particle contacts: name and its parameters");
+  t.block("wall_contact_law", "overrides of the law's parameters for particle–wall contacts").optional();
+  t.block("integration", "time step and damping");
+  t.block("neighbor", "contact detection");
+  t.block("specimen", "how the specimen is made: packer and its parameters");
+  t.block_list("recorders", "what is recorded (default: a series every 200 steps)").optional();
+  t.block_list("phases", "the sequence of phases");
+  return t;
+}
+
+ParamTable material_table() {
+  ParamTable t;
+  t.number("density", units::density, "particle density").def(2650.0).above(0);
+  t.choice("mass_model", {"disc", "sphere"}, "disc: cylinder of the thickness; sphere: mass and inertia of a sphere").def("disc");
+  return t;
+}
+
+ParamTable integration_table() {
+  ParamTable t;
+  t.number("timestep", units::time, "fixed time step (default: automatic)").optional().above(0);
+  t.number("safety", units::none, "automatic step = safety × min √(m/Σk), evaluated at every phase start").def(0.8).above(0).max(1);
+  t.number("local_damping", units::none, "Cundall local damping α (0 for dynamics)").def(0.7).min(0).below(1);
+  return t;
+}
+
+ParamTable neighbor_table() {
+  ParamTable t;
+  t.number("skin", units::length, "detection margin (default: a quarter of the mean radius)").optional().above(0);
+  return t;
+}
+
+ParamTable phase_table() {
+  ParamTable t;
+  t.string("name", "phase name (appears in series.csv and the log)");
+  t.block_list("controllers", "boundary controllers active in this phase").optional();
+  t.block("stop", "stop condition (first met ends the phase)");
+  t.number("local_damping", units::none, "local damping for this phase").optional().min(0).below(1);
+  t.string("save_specimen", "save the state at the end of the phase to this file in the run folder").optional();
+  t.boolean("zero_velocities", "set particle velocities to zero at the end of the phase").def(false);
+  return t;
+}
+
+namespace {
+
+// Reads `selector` from a component block and finds the registered component of that name.
+template <class Reg>
+const typename Reg::Entry& select(const Reg& reg, const ConfigNode& block, const std::string& selector,
+                                  const std::string& kind) {
+  if (!block.is_map()) block.fail("expected a map with '" + selector + "' naming the " + kind);
+  ConfigNode sel = block.child(selector);
+  if (!sel.defined()) sel.fail("missing, expected the " + kind + " name, one of: " + reg.names());
+  const auto* e = reg.find(sel.as_string());
+  if (!e) sel.fail("unknown " + kind + " '" + sel.as_string() + "', expected one of: " + reg.names());
+  return *e;
+}
+
+std::string file_stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+std::string unique_dir(const std::string& base) {
+  std::string dir = base;
+  for (int k = 2; std::filesystem::exists(dir); ++k) dir = base + "-" + std::to_string(k);
+  return dir;
+}
+
+void write_whole(const std::string& path, const std::string& text) {
+  {
+    std::ofstream out(path + ".part");
+    out << text;
+    if (!out) throw SimulationError(path + ": cannot write");
+  }
+  std::filesystem::rename(path + ".part", path);
+}
+
+}  // namespace
+
+Scenario Scenario::build(ConfigNode root) {
+  Scenario sc;
+  sc.root_ = root;
+  const Catalog& cat = Catalog::get();
+  Params top = scenario_table().read(root);
+  sc.name_ = top.has("name") ? top.str("name") : file_stem(root.source().file);
+  sc.ctx_.seed = uint64_t(top.integer("seed"));
+  sc.ctx_.thickness = top.num("thickness");
+  sc.ctx_.scenario_dir = std::filesystem::path(root.source().file).parent_path().string();
+
+  Params mat = material_table().read(root.child("material"));
+  sc.ctx_.material.density = mat.num("density");
+  sc.ctx_.material.mass_model = mat.str("mass_model") == "sphere" ? MassModel::sphere : MassModel::disc;
+
+  auto sim = std::make_unique<Simulation>();
+  sim->seed = sc.ctx_.seed;
+  sim->scene.thickness = sc.ctx_.thickness;
+  Params integ = integration_table().read(root.child("integration"));
+  if (integ.has("timestep")) sim->fixed_dt = integ.num("timestep");
+  sim->dt_safety = integ.num("safety");
+  sim->scene.local_damping = integ.num("local_damping");
+  Params nb = neighbor_table().read(root.child("neighbor"));
+  if (nb.has("skin")) sim->skin_setting = nb.num("skin");
+
+  // Contact law; the wall block inherits every parameter it does not set.
+  ConfigNode law_node = root.child("contact_law");
+  const auto& law = select(cat.contact_laws, law_node, "name", "contact law");
+  Params pp = law.table.read(law_node, {"name"});
+  ParamTable wall_table = law.table;
+  for (ParamSpec& s : wall_table.specs())
+    if (law_node.has(s.name)) {
+      s.default_value = YAML::Clone(law_node.yaml()[s.name]);
+      s.optional = false;
+    }
+  ConfigNode wall_node = root.child("wall_contact_law");
+  if (!wall_node.defined()) wall_node = ConfigTree::from_yaml(YAML::Node(YAML::NodeType::Map), root.source().file + " (contact_law, for walls)");
+  Params pw = wall_table.read(wall_node);
+  sim->contacts = law.make(pp, pw, sc.ctx_);
+
+  ConfigNode spec_node = root.child("specimen");
+  const auto& packer = select(cat.packers, spec_node, "packer", "packer");
+  sc.packer_ = packer.make(packer.table.read(spec_node, {"packer"}), sc.ctx_);
+
+  ConfigNode rec_node = root.child("recorders");
+  if (!rec_node.defined()) {
+    YAML::Node def(YAML::NodeType::Sequence);
+    YAML::Node series;
+    series["kind"] = "series";
+    def.push_back(series);
+    root.yaml()["recorders"] = def;
+    rec_node = root.child("recorders");
+  }
+  for (size_t k = 0; k < rec_node.size(); ++k) {
+    ConfigNode r = rec_node.at(k);
+    const auto& e = select(cat.recorders, r, "kind", "recorder");
+    sc.recorders_.push_back(e.make(e.table.read(r, {"kind"}), sc.ctx_));
+  }
+
+  const std::vector<std::string> walls = sc.packer_->wall_names();
+  ConfigNode phases = root.child("phases");
+  if (phases.size() == 0) phases.fail("a scenario needs at least one phase");
+  for (size_t k = 0; k < phases.size(); ++k) {
+    ConfigNode pn = phases.at(k);
+    Params pp_phase = phase_table().read(pn);
+    Phase ph;
+    ph.name = pp_phase.str("name");
+    ph.stop = StopRule::parse(pn.child("stop"));
+    if (pp_phase.has("local_damping")) ph.local_damping = pp_phase.num("local_damping");
+    if (pp_phase.has("save_specimen")) ph.save_specimen = pp_phase.str("save_specimen");
+    ph.zero_velocities = pp_phase.flag("zero_velocities");
+    ConfigNode cs = pn.child("controllers");
+    for (size_t c = 0; c < (cs.defined() ? cs.size() : 0); ++c) {
+      ConfigNode cn = cs.at(c);
+      const auto& e = select(cat.controllers, cn, "kind", "controller");
+      auto ctl = e.make(e.table.read(cn, {"kind"}), sc.ctx_);
+      for (const auto& w : ctl->wall_names())
+        if (std::find(walls.begin(), walls.end(), w) == walls.end()) {
+          std::string known;
+          for (const auto& x : walls) known += (known.empty() ? "" : ", ") + x;
+          cn.child("walls").fail("no wall named '" + w + "' in this specimen, expected one of: " + (known.empty() ? "(none)" : known));
+        }
+      ph.controllers.push_back(std::move(ctl));
+    }
+    sc.phases_.push_back(std::move(ph));
+  }
+  sc.sim_ = std::move(sim);
+  return sc;
+}
+
+std::string Scenario::resolved_yaml() const {
+  YAML::Node out = YAML::Clone(root_.yaml());
+  out["rockdem_version"] = std::string(ROCKDEM_VERSION);
+  YAML::Emitter em;
+  em << out;
+  return std::string("# resolved by rockdem ") + ROCKDEM_VERSION + ": every default filled in; run it to reproduce\n" +
+         em.c_str() + "\n";
+}
+
+RunResult Scenario::run(const RunOptions& opt) {
+  Simulation& sim = *sim_;
+  RunResult result;
+  RunContext rc;
+  if (!opt.out_dir.empty()) {
+    rc.run_dir = opt.out_dir;
+    std::filesystem::create_directories(rc.run_dir);
+    sim.log.open(rc.run_dir + "/log.txt");
+    write_whole(rc.run_dir + "/config.resolved.yaml", resolved_yaml());
+  }
+  result.run_dir = rc.run_dir;
+  sim.log.line("rockdem " + std::string(ROCKDEM_VERSION) + ": scenario " + name_ + " (" + root_.source().file +
+               "), seed " + std::to_string(sim.seed));
+  Progress progress(!opt.quiet);
+  sim.scene.thickness = ctx_.thickness;
+  for (auto& r : recorders_) r->begin(rc);
+  auto finish_outputs = [&] {
+    for (auto& r : recorders_) r->finish();
+    if (!rc.run_dir.empty()) save_state(rc.run_dir + "/run.h5", sim);
+  };
+  try {
+    packer_->pack(sim, ctx_, &progress);
+    sim.prepare();
+    sim.log.line("specimen: " + packer_->describe() + ", " + std::to_string(sim.scene.particles.size()) +
+                 " particles, " + std::to_string(sim.scene.walls.size()) + " walls, law " +
+                 sim.contacts->law_name());
+    for (auto& st : sim.stage_times()) st.seconds = 0;
+    PhaseHooks hooks;
+    for (auto& r : recorders_) hooks.recorders.push_back(r.get());
+    hooks.progress = &progress;
+    hooks.after = [&](const Phase& ph) {
+      if (!ph.save_specimen.empty() && !rc.run_dir.empty()) {
+        save_state(rc.run_dir + "/" + ph.save_specimen, sim);
+        sim.log.line("phase " + ph.name + ": specimen saved to " + ph.save_specimen);
+      }
+    };
+    const uint64_t step0 = sim.scene.step;
+    auto t0 = std::chrono::steady_clock::now();
+    for (Phase& ph : phases_) result.phases.push_back(run_phase(sim, ph, hooks));
+    result.phase_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.phase_steps = sim.scene.step - step0;
+  } catch (const SimulationError& e) {
+    sim.log.line("error: " + std::string(e.what()));
+    finish_outputs();
+    throw;
+  }
+  result.particles = sim.scene.particles.size();
+  StrainReference none;
+  result.contacts = measure(sim, none).contacts;
+  result.stages = sim.stage_times();
+  std::ostringstream os;
+  os << "done: " << result.phase_steps << " steps in " << result.phase_seconds << " s; stage times:";
+  for (const auto& st : result.stages) os << " " << st.name << " " << st.seconds << " s;";
+  os << " neighbour builds " << sim.neighbors.builds();
+  sim.log.line(os.str());
+  finish_outputs();
+  return result;
+}
+
+}  // namespace rockdem

@@ -1,0 +1,55 @@
+#pragma once
+// The builder: a validated scenario tree → a simulation with its packer, phases and recorders. Everything a
+// run will need is checked here, before anything runs, so `rockdem check` and `rockdem run` fail alike.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/phase.hpp"
+#include "framework/registry.hpp"
+
+namespace rockdem {
+
+struct RunOptions {
+  std::string out_dir;  // empty: write nothing (bench)
+  bool quiet = false;
+  int threads = 1;
+};
+
+struct RunResult {
+  std::string run_dir;
+  double phase_seconds = 0;  // wall time of the phases after packing
+  uint64_t phase_steps = 0;
+  size_t particles = 0, contacts = 0;
+  std::vector<PhaseOutcome> phases;
+  std::array<StageTime, 4> stages{};
+};
+
+class Scenario {
+ public:
+  static Scenario build(ConfigNode root);
+  std::string resolved_yaml() const;
+  RunResult run(const RunOptions& options);  // throws SimulationError on failure, after saving what it has
+
+  const std::string& name() const { return name_; }
+  Simulation& simulation() { return *sim_; }
+
+ private:
+  ConfigNode root_;
+  std::string name_;
+  BuildContext ctx_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<Packer> packer_;
+  std::vector<Phase> phases_;
+  std::vector<std::unique_ptr<Recorder>> recorders_;
+};
+
+// The tables of the scenario's own blocks, for validation and for `rockdem list`.
+ParamTable scenario_table();
+ParamTable material_table();
+ParamTable integration_table();
+ParamTable neighbor_table();
+ParamTable phase_table();
+
+}  // namespace rockdem

@@ -1,0 +1,30 @@
+#pragma once
+// Everything that is the state of a run: particles, walls, clock. Saved and loaded bit for bit.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "framework/particles.hpp"
+#include "framework/walls.hpp"
+
+namespace rockdem {
+
+struct Scene {
+  Particles particles;
+  std::vector<Wall> walls;
+  BoundaryBox box;
+  std::vector<std::string> group_names;
+  double thickness = 1.0;  // out-of-plane thickness t, m
+  double time = 0;
+  uint64_t step = 0;
+  double dt = 0;
+  double local_damping = 0;
+
+  int wall_index(const std::string& name) const {
+    for (size_t i = 0; i < walls.size(); ++i)
+      if (walls[i].name == name) return int(i);
+    return -1;
+  }
+};
+
+}  // namespace rockdem

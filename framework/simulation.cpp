@@ -1,0 +1,104 @@
+#include "framework/simulation.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "framework/errors.hpp"
+#include "framework/integrator.hpp"
+
+namespace rockdem {
+
+void Logger::line(const std::string& text) {
+  if (file_.is_open()) file_ << text << '\n' << std::flush;
+  if (echo_) std::cerr << text << '\n';
+}
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+void Simulation::prepare() {
+  Particles& p = scene.particles;
+  min_radius_ = 1e300;
+  double rsum = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    min_radius_ = std::min(min_radius_, p.radius[i]);
+    rsum += p.radius[i];
+    p.inv_mass[i] = p.mass[i] > 0 ? 1.0 / p.mass[i] : 0.0;
+    p.inv_inertia[i] = p.inertia[i] > 0 ? 1.0 / p.inertia[i] : 0.0;
+  }
+  double mean_r = p.size() ? rsum / double(p.size()) : 1.0;
+  skin_ = skin_setting > 0 ? skin_setting : 0.25 * mean_r;
+  scene.box = BoundaryBox::find(scene.walls);
+  rotation = contacts->needs_rotation();
+  force_rebuild_ = true;
+}
+
+void Simulation::rebuild() {
+  neighbors.build(scene.particles, scene.walls, skin_);
+  contacts->sync(neighbors);
+  force_rebuild_ = false;
+  max_disp2_ = 0;
+}
+
+void Simulation::begin_phase() {
+  rebuild();
+  if (fixed_dt > 0) {
+    scene.dt = fixed_dt;
+  } else {
+    scene.dt = dt_safety * contacts->critical_timestep(scene);
+  }
+  if (!(scene.dt > 0) || !std::isfinite(scene.dt))
+    throw SimulationError("could not determine a time step (no particles or no stiffness)");
+}
+
+void Simulation::step(const std::vector<Controller*>& controllers) {
+  using clock = std::chrono::steady_clock;
+  auto t0 = clock::now();
+  if (force_rebuild_ ||
+      neighbors.due(std::sqrt(max_disp2_), neighbors.wall_displacement(scene.walls), skin_))
+    rebuild();
+  auto t1 = clock::now();
+  stage_times_[0].seconds += std::chrono::duration<double>(t1 - t0).count();
+
+  Particles& p = scene.particles;
+  std::fill(p.force.begin(), p.force.end(), Vec2::Zero());
+  if (rotation) std::fill(p.torque.begin(), p.torque.end(), 0.0);
+  contacts->compute(scene);
+  auto t2 = clock::now();
+  stage_times_[1].seconds += std::chrono::duration<double>(t2 - t1).count();
+
+  for (Controller* c : controllers) c->apply(scene);
+  auto t3 = clock::now();
+  stage_times_[2].seconds += std::chrono::duration<double>(t3 - t2).count();
+
+  const Vec2* ref = neighbors.reference_positions().data();
+  MotionStats ms = rotation ? integrate<true>(p, scene.dt, scene.local_damping, ref)
+                            : integrate<false>(p, scene.dt, scene.local_damping, ref);
+  for (Wall& w : scene.walls) {
+    Vec2 d = w.velocity * scene.dt;
+    w.a += d;
+    w.b += d;
+  }
+  max_disp2_ = ms.max_disp2;
+  scene.time += scene.dt;
+  ++scene.step;
+  stage_times_[3].seconds += seconds_since(t3);
+
+  // A stable explicit step moves no particle by more than a small fraction of its radius; long before the
+  // state overflows to NaN, an unstable one does. The comparison is written so that NaN also fails it.
+  const double limit = 0.25 * min_radius_;
+  if (!(ms.max_step2 < limit * limit)) {
+    std::ostringstream os;
+    os << "unstable at step " << scene.step << " (t = " << scene.time << " s): a particle moved "
+       << std::sqrt(ms.max_step2) << " m in one step (limit " << limit
+       << " m, a quarter of the smallest radius); the time step " << scene.dt
+       << " s is too large for the stiffness, or the loading too violent";
+    throw SimulationError(os.str());
+  }
+}
+
+}  // namespace rockdem

@@ -1,0 +1,63 @@
+#pragma once
+// A simulation is its scene plus the ordered stages run every step:
+//   detect → forces → boundaries → integrate
+// (recorders and stop conditions run around the step, at their own intervals; see phase.hpp).
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/contact_model.hpp"
+#include "framework/controller.hpp"
+#include "framework/log.hpp"
+#include "framework/neighbor.hpp"
+#include "framework/scene.hpp"
+
+namespace rockdem {
+
+struct StageTime {
+  const char* name;
+  double seconds = 0;
+};
+
+class Simulation {
+ public:
+  Scene scene;
+  std::unique_ptr<ContactModel> contacts;
+  NeighborList neighbors;
+  Logger log;
+  uint64_t seed = 1;
+
+  // Neighbour skin; 0 means automatic (a quarter of the mean radius).
+  double skin_setting = 0;
+  // Time step: fixed when > 0, otherwise safety × critical estimate, evaluated at the start of every phase.
+  double fixed_dt = 0;
+  double dt_safety = 0.8;
+  // Rotation is integrated only when the contact law produces torques (friction or moments).
+  bool rotation = true;
+
+  // Finishes setting up after particles and walls exist: masses derived, neighbour list, contact sync.
+  void prepare();
+  // Called at every phase start: a fresh neighbour list (so that everything after depends only on the state)
+  // and the time step.
+  void begin_phase();
+  // One step through the pipeline. Throws SimulationError on instability.
+  void step(const std::vector<Controller*>& controllers);
+
+  void invalidate_neighbors() { force_rebuild_ = true; }
+  double skin() const { return skin_; }
+  double min_radius() const { return min_radius_; }
+  std::array<StageTime, 4>& stage_times() { return stage_times_; }
+
+ private:
+  void rebuild();
+  double skin_ = 0, min_radius_ = 0;
+  double max_disp2_ = 0;
+  bool force_rebuild_ = true;
+  std::array<StageTime, 4> stage_times_{{{"detect"}, {"forces"}, {"boundaries"}, {"integrate"}}};
+};
+
+}  // namespace rockdem
