@@ -27,6 +27,15 @@ class ConfigNode {
   ConfigNode() = default;
   ConfigNode(YAML::Node node, std::shared_ptr<const SourceInfo> src, std::string path)
       : node_(std::move(node)), src_(std::move(src)), path_(std::move(path)) {}
+  ConfigNode(const ConfigNode&) = default;
+  // YAML::Node's operator= assigns *into* the tree; a ConfigNode assignment must only rebind the handle.
+  ConfigNode& operator=(const ConfigNode& o) {
+    node_.reset(o.node_);
+    src_ = o.src_;
+    path_ = o.path_;
+    mark_ = o.mark_;
+    return *this;
+  }
 
   const YAML::Node& yaml() const { return node_; }
   YAML::Node& yaml() { return node_; }

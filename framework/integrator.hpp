@@ -14,8 +14,9 @@ struct MotionStats {
   double max_step2 = 0;  // largest squared displacement in this step (instability check)
 };
 
+// Branch-free: velocity signs are random in a vibrating assembly, so a branch here mispredicts half the time.
 inline double damped(double f, double v, double alpha) {
-  return f - alpha * std::abs(f) * (v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0));
+  return f - alpha * std::abs(f) * double((v > 0) - (v < 0));
 }
 
 template <bool Rotation>

@@ -32,6 +32,8 @@ class Packer {
   virtual std::string describe() const = 0;
   // Names of the walls it will create, so controllers can be checked before anything runs.
   virtual std::vector<std::string> wall_names() const = 0;
+  // Whether it moves particles with the contact law (then a scenario's packing_contact_law applies).
+  virtual bool runs_dynamics() const { return false; }
 };
 
 template <class Factory>

@@ -18,11 +18,12 @@ ParamTable scenario_table() {
   t.integer("seed", "seed of every random draw; same seed, same result").def(int64_t(1)).min(0);
   t.number("thickness", units::length, "out-of-plane thickness of the 2D specimen").def(1.0).above(0);
   t.string("rockdem_version", "version that wrote a resolved configuration (informational)").optional();
-  t.block("material", "particle material");
+  t.block("material", "particle material").optional();
   t.block("contact_law", "law of particle–particle contacts: name and its parameters");
   t.block("wall_contact_law", "overrides of the law's parameters for particle–wall contacts").optional();
-  t.block("integration", "time step and damping");
-  t.block("neighbor", "contact detection");
+  t.block("packing_contact_law", "overrides of the law's parameters while the packer runs (e.g. friction: 0 packs densely)").optional();
+  t.block("integration", "time step and damping").optional();
+  t.block("neighbor", "contact detection").optional();
   t.block("specimen", "how the specimen is made: packer and its parameters");
   t.block_list("recorders", "what is recorded (default: a series every 200 steps)").optional();
   t.block_list("phases", "the sequence of phases");
@@ -118,20 +119,31 @@ Scenario Scenario::build(ConfigNode root) {
   Params nb = neighbor_table().read(root.child("neighbor"));
   if (nb.has("skin")) sim->skin_setting = nb.num("skin");
 
-  // Contact law; the wall block inherits every parameter it does not set.
+  // Contact law; the wall block inherits every parameter it does not set, and so does the packing block.
   ConfigNode law_node = root.child("contact_law");
   const auto& law = select(cat.contact_laws, law_node, "name", "contact law");
   Params pp = law.table.read(law_node, {"name"});
-  ParamTable wall_table = law.table;
-  for (ParamSpec& s : wall_table.specs())
-    if (law_node.has(s.name)) {
-      s.default_value = YAML::Clone(law_node.yaml()[s.name]);
-      s.optional = false;
-    }
+  auto inheriting = [&](const ConfigNode& parent) {
+    ParamTable t = law.table;
+    for (ParamSpec& s : t.specs())
+      if (parent.has(s.name)) {
+        s.default_value = YAML::Clone(parent.yaml()[s.name]);
+        s.optional = false;
+      }
+    return t;
+  };
+  // Written out in full in the resolved configuration, so what walls actually used is on record.
+  if (!root.has("wall_contact_law")) root.yaml()["wall_contact_law"] = YAML::Node(YAML::NodeType::Map);
   ConfigNode wall_node = root.child("wall_contact_law");
-  if (!wall_node.defined()) wall_node = ConfigTree::from_yaml(YAML::Node(YAML::NodeType::Map), root.source().file + " (contact_law, for walls)");
-  Params pw = wall_table.read(wall_node);
+  Params pw = inheriting(law_node).read(wall_node);
   sim->contacts = law.make(pp, pw, sc.ctx_);
+  if (root.has("packing_contact_law")) {
+    ConfigNode pack_node = root.child("packing_contact_law");
+    Params pack_pp = inheriting(law_node).read(pack_node);
+    ConfigNode pack_wall = ConfigTree::from_yaml(YAML::Clone(pack_node.yaml()), root.source().file);
+    Params pack_pw = inheriting(wall_node).read(pack_wall);
+    sc.packing_contacts_ = law.make(pack_pp, pack_pw, sc.ctx_);
+  }
 
   ConfigNode spec_node = root.child("specimen");
   const auto& packer = select(cat.packers, spec_node, "packer", "packer");
@@ -213,7 +225,18 @@ RunResult Scenario::run(const RunOptions& opt) {
     if (!rc.run_dir.empty()) save_state(rc.run_dir + "/run.h5", sim);
   };
   try {
+    if (packing_contacts_ && !packer_->runs_dynamics()) {
+      sim.log.line("packing_contact_law ignored: the packer '" + packer_->describe() + "' does not move particles");
+      packing_contacts_.reset();
+    }
+    if (packing_contacts_) std::swap(sim.contacts, packing_contacts_);
     packer_->pack(sim, ctx_, &progress);
+    if (packing_contacts_) {
+      // The specimen's own law starts from fresh contact state; the next phase start rebuilds it.
+      std::swap(sim.contacts, packing_contacts_);
+      packing_contacts_.reset();
+      sim.log.line("packing used the packing_contact_law overrides; contact state restarts with the scenario's law");
+    }
     sim.prepare();
     sim.log.line("specimen: " + packer_->describe() + ", " + std::to_string(sim.scene.particles.size()) +
                  " particles, " + std::to_string(sim.scene.walls.size()) + " walls, law " +

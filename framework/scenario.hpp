@@ -41,6 +41,7 @@ class Scenario {
   BuildContext ctx_;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<Packer> packer_;
+  std::unique_ptr<ContactModel> packing_contacts_;  // used while the packer runs, when the scenario asks
   std::vector<Phase> phases_;
   std::vector<std::unique_ptr<Recorder>> recorders_;
 };

@@ -44,6 +44,11 @@ void Simulation::rebuild() {
   max_disp2_ = 0;
 }
 
+void Simulation::detect() {
+  if (force_rebuild_ || neighbors.due(std::sqrt(max_disp2_), neighbors.wall_displacement(scene.walls), skin_))
+    rebuild();
+}
+
 void Simulation::begin_phase() {
   rebuild();
   if (fixed_dt > 0) {
@@ -58,9 +63,7 @@ void Simulation::begin_phase() {
 void Simulation::step(const std::vector<Controller*>& controllers) {
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
-  if (force_rebuild_ ||
-      neighbors.due(std::sqrt(max_disp2_), neighbors.wall_displacement(scene.walls), skin_))
-    rebuild();
+  detect();
   auto t1 = clock::now();
   stage_times_[0].seconds += std::chrono::duration<double>(t1 - t0).count();
 

@@ -47,6 +47,8 @@ class Simulation {
   // One step through the pipeline. Throws SimulationError on instability.
   void step(const std::vector<Controller*>& controllers);
 
+  // The detect stage: rebuilds the candidate lists when a body may have closed the skin.
+  void detect();
   void invalidate_neighbors() { force_rebuild_ = true; }
   double skin() const { return skin_; }
   double min_radius() const { return min_radius_; }

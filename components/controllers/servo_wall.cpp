@@ -21,9 +21,9 @@ class ServoWall final : public Controller {
   void begin(Scene& scene) override { walls_ = resolve_walls(scene, names_, where_); }
 
   void apply(Scene& scene) override {
-    // Without contacts a wall approaches at its speed limit; the default limit moves it a twentieth of
-    // the smallest radius per step, so it cannot jump into the specimen.
-    const double vmax = vmax_ ? *vmax_ : 0.05 * min_radius(scene) / scene.dt;
+    // Without contacts a wall approaches at its speed limit; the default limit moves it a hundredth of
+    // the smallest radius per step, so it cannot strike the specimen.
+    const double vmax = vmax_ ? *vmax_ : 0.01 * min_radius(scene) / scene.dt;
     for (int w : walls_) {
       Wall& wall = scene.walls[w];
       const double sigma = wall_stress(scene, w);
@@ -75,7 +75,7 @@ void register_servo_wall(Catalog& c) {
   t.string_list("walls", "walls that hold the stress");
   t.number("stress", units::stress, "target normal stress, compression positive").above(0);
   t.number("gain", units::none, "fraction α of the stress error corrected per step").def(0.5).above(0).below(1);
-  t.number("max_velocity", units::velocity, "speed limit of each wall (default: 1/20 of the smallest radius per step)").optional().above(0);
+  t.number("max_velocity", units::velocity, "speed limit of each wall (default: 1/100 of the smallest radius per step)").optional().above(0);
   c.controllers.add({"servo_wall", "walls holding a normal stress (PFC-style servo)", t,
                      [](const Params& p, const BuildContext&) -> std::unique_ptr<Controller> {
                        std::optional<double> vmax;

@@ -51,7 +51,9 @@ class RadiusExpansion final : public Packer {
       const double r = radii[k] * seed_scale;
       bool placed = false;
       for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
-        Vec2 x(rng.uniform(r, s_.width - r), rng.uniform(r, s_.height - r));
+        // Kept a full final radius from the walls: a seed that grew into a wall would be shot off it.
+        const double margin = radii[k];
+        Vec2 x(rng.uniform(margin, s_.width - margin), rng.uniform(margin, s_.height - margin));
         size_t cx = std::min(nx - 1, size_t(x.x() / cell)), cy = std::min(ny - 1, size_t(x.y() / cell));
         bool free = true;
         for (size_t yy = cy > 0 ? cy - 1 : 0; yy <= std::min(ny - 1, cy + 1) && free; ++yy)
@@ -82,6 +84,12 @@ class RadiusExpansion final : public Packer {
     sim.begin_phase();
     sim.log.line("radius_expansion: " + std::to_string(n) + " seeds placed; growing radii over " +
                  std::to_string(s_.growth_steps) + " steps");
+    // The servo walls already act while the radii grow: a packing that cannot reach the porosity without
+    // deep overlaps pushes the walls out instead of exploding.
+    const double saved_damping = scene.local_damping;
+    scene.local_damping = 0.7;
+    std::unique_ptr<Controller> growth_servo = make_servo(ctx);
+    growth_servo->begin(scene);
     for (int64_t k = 1; k <= s_.growth_steps; ++k) {
       const double scale = seed_scale + (1 - seed_scale) * double(k) / double(s_.growth_steps);
       double grow = 0;
@@ -91,8 +99,10 @@ class RadiusExpansion final : public Packer {
         p.radius[i] = r;
       }
       sim.neighbors.note_radius_growth(grow);
-      sim.step({});
+      sim.step({growth_servo.get()});
     }
+    growth_servo->end(scene);
+    scene.local_damping = saved_damping;
     sim.prepare();  // radii changed: refresh the skin and minimum radius
 
     // Consolidate: all four walls hold the isotropic stress until the assembly is in equilibrium.
@@ -116,6 +126,7 @@ class RadiusExpansion final : public Packer {
 
   std::string describe() const override { return "radius expansion"; }
   std::vector<std::string> wall_names() const override { return {"left", "right", "bottom", "top"}; }
+  bool runs_dynamics() const override { return true; }
  private:
   std::unique_ptr<Controller> make_servo(const BuildContext& ctx) const {
     YAML::Node block;

@@ -1,0 +1,3 @@
+# expect: a scenario must be a map of keys
+- name: bad
+- seed: 1

@@ -1,0 +1,22 @@
+# expect: velocity: '0.01 m' has dimension m, expected m/s
+name: bad
+seed: 1
+material:
+  density: 2650 kg/m^3
+contact_law:
+  name: linear
+  modulus: 100 MPa
+  friction: 0.5
+specimen:
+  packer: hex_lattice
+  columns: 4
+  rows: 4
+  radius: 1 mm
+recorders:
+  - kind: series
+    every: 100
+phases:
+  - name: load
+    controllers:
+      - {kind: platen, walls: [top], velocity: 0.01 m}
+    stop: {steps: 100}

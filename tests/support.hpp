@@ -1,0 +1,88 @@
+#pragma once
+// Helpers shared by the tests: build laws and scenarios from YAML text, run the command line.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "framework/errors.hpp"
+#include "framework/registry.hpp"
+#include "framework/scenario.hpp"
+
+namespace rockdem::test {
+
+inline ConfigNode yaml(const std::string& text, const std::string& label = "test.yaml") {
+  return ConfigTree::from_yaml(YAML::Load(text), label);
+}
+
+// A contact model of the named law, with the same parameters for walls.
+inline std::unique_ptr<ContactModel> make_law(const std::string& name, const std::string& params, double thickness = 1) {
+  const auto* e = Catalog::get().contact_laws.find(name);
+  BuildContext ctx;
+  ctx.thickness = thickness;
+  return e->make(e->table.read(yaml(params)), e->table.read(yaml(params)), ctx);
+}
+
+struct CliResult {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+inline CliResult run_cli(const std::string& args) {
+  std::string cmd = std::string(ROCKDEM_BINARY) + " " + args + " 2>&1";
+  CliResult r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
+  int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Per process: CTest runs test cases in parallel processes, each must have its own folders.
+inline std::string temp_dir(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("rockdem_test_" + std::to_string(getpid()) + "_" + name);
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+// Columns of a series.csv by header name (unit suffix included, e.g. "axial_strain[-]").
+struct Series {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int col(const std::string& name) const {
+    for (size_t k = 0; k < header.size(); ++k)
+      if (header[k] == name) return int(k);
+    throw std::runtime_error("no column " + name);
+  }
+  double num(size_t row, const std::string& name) const { return std::stod(rows[row][col(name)]); }
+};
+
+inline Series read_series(const std::string& path) {
+  Series s;
+  std::ifstream in(path);
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (first) s.header = cells;
+    else s.rows.push_back(cells);
+    first = false;
+  }
+  return s;
+}
+
+}  // namespace rockdem::test

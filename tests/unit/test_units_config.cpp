@@ -1,0 +1,86 @@
+// Quantities with units, parameter tables and the bad-input corpus: every file under tests/bad_input/ must be
+// refused with exit status 2 and a one-line message naming file, line and key.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <numbers>
+
+#include "support.hpp"
+
+using namespace rockdem;
+
+TEST_CASE("units: quantities convert to SI and carry their dimension", "[units]") {
+  bool has_unit = false;
+  auto q = units::parse("200 MPa", has_unit);
+  CHECK(has_unit);
+  CHECK(q.value == Approx(200e6));
+  CHECK(q.dim == units::stress);
+  CHECK(units::parse("0.27 mm", has_unit).value == Approx(0.27e-3));
+  CHECK(units::parse("62 GPa", has_unit).value == Approx(62e9));
+  CHECK(units::parse("2630 kg/m^3", has_unit).dim == units::density);
+  CHECK(units::parse("1e-3 /s", has_unit).dim == units::rate);
+  CHECK(units::parse("1e-3 /s", has_unit).value == Approx(1e-3));
+  CHECK(units::parse("30 deg", has_unit).value == Approx(std::numbers::pi / 6));
+  CHECK(units::parse("30 deg", has_unit).dim == units::angle);
+  CHECK(units::parse("5 kN/m", has_unit).dim == units::stiffness);
+  CHECK(units::parse("0.05 m/s", has_unit).dim == units::velocity);
+  auto plain = units::parse("1.5e5", has_unit);
+  CHECK_FALSE(has_unit);
+  CHECK(plain.value == 1.5e5);
+  CHECK_THROWS_AS(units::parse("3 furlongs", has_unit), std::invalid_argument);
+  CHECK_THROWS_AS(units::parse("MPa", has_unit), std::invalid_argument);
+}
+
+TEST_CASE("config: a table fills defaults into the tree and rejects what it does not know", "[config]") {
+  ParamTable t;
+  t.number("stress", units::stress, "a stress").above(0);
+  t.number("friction", units::none, "a friction").def(0.5).min(0);
+  ConfigNode n = test::yaml("{stress: 2 MPa}");
+  Params p = t.read(n);
+  CHECK(p.num("stress") == Approx(2e6));
+  CHECK(p.num("friction") == 0.5);
+  CHECK(n.yaml()["friction"].as<double>() == 0.5);  // the resolved tree shows the default
+  CHECK_THROWS_AS(t.read(test::yaml("{stress: 2 MPa, fricton: 0.3}")), ConfigError);
+  CHECK_THROWS_WITH(t.read(test::yaml("{stress: 2 MPa, friction: 3 MPa}")), Catch::Contains("friction") && Catch::Contains("dimension Pa"));
+  CHECK_THROWS_WITH(t.read(test::yaml("{stress: -1 MPa}")), Catch::Contains("out of range"));
+}
+
+TEST_CASE("config: every file of the bad-input corpus is refused with file, line and key", "[config][cli]") {
+  const std::string dir = std::string(ROCKDEM_TESTS_DIR) + "/bad_input";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    // The first line of each file says what the message must contain: "# expect: <text>".
+    std::string first = test::read_text(path).substr(0, test::read_text(path).find('\n'));
+    REQUIRE(first.starts_with("# expect: "));
+    std::string expect = first.substr(10);
+    auto r = test::run_cli("check " + path);
+    INFO(path << "\n" << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Contains(expect));
+    CHECK_THAT(r.output, Catch::StartsWith(path + ":"));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);  // one line
+  }
+  CHECK(files >= 20);
+}
+
+TEST_CASE("config: a missing scenario file and a bad --set are bad input", "[config][cli]") {
+  auto missing = test::run_cli("check /nonexistent/scenario.yaml");
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.output, Catch::Contains("no such file"));
+  std::string good = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/biaxial_granular.yaml";
+  auto bad_set = test::run_cli("check " + good + " --set contact_law.friction=3MPa");
+  CHECK(bad_set.status == 2);
+  CHECK_THAT(bad_set.output, Catch::Contains("--set contact_law.friction=3MPa"));
+  auto ok = test::run_cli("check " + good);
+  CHECK(ok.status == 0);
+}
+
+TEST_CASE("list: every registered component prints its parameter table", "[cli]") {
+  auto r = test::run_cli("list");
+  CHECK(r.status == 0);
+  for (const char* name : {"linear", "radius_expansion", "from_file", "hex_lattice", "load", "platen", "servo_wall", "series"})
+    CHECK_THAT(r.output, Catch::Contains(std::string("`") + name + "`"));
+  CHECK_THAT(r.output, Catch::Contains("| friction | Coulomb friction coefficient μ | - | 0.5 | >= 0 |"));
+}
