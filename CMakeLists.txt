@@ -14,7 +14,8 @@ endif()
 option(ROCKDEM_NATIVE "Tune for the build machine (-march=native)" ON)
 option(ROCKDEM_TESTS "Build the Catch2 test suite" ON)
 
-add_compile_options(-Wall -Wextra)
+# No fused multiply-add contraction: the serial and the threaded contact loops must round identically.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(ROCKDEM_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -23,12 +24,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 file(GLOB ROCKDEM_LIB_SOURCES CONFIGURE_DEPENDS
   framework/*.cpp contact_laws/*.cpp components/*.cpp components/*/*.cpp)
 add_library(rockdem_core STATIC ${ROCKDEM_LIB_SOURCES})
 target_include_directories(rockdem_core PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(rockdem_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} Threads::Threads)
+target_link_libraries(rockdem_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} Threads::Threads OpenMP::OpenMP_CXX)
 target_compile_definitions(rockdem_core PUBLIC
   ROCKDEM_VERSION="${PROJECT_VERSION}"
   ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -38,7 +38,8 @@ class ContactModel {
   virtual bool needs_rotation() const = 0;
   // Merge stored state into the new candidate lists (state of pairs that stay is kept).
   virtual void sync(const NeighborList& nl) = 0;
-  virtual void compute(Scene& scene) = 0;
+  // threads > 1 splits the particle–particle contacts; the result is bit-identical whatever the count.
+  virtual void compute(Scene& scene, int threads) = 0;
   virtual ContactSums sums(const Scene& scene) const = 0;
   // Largest stable step f·min √(m/Σk) over bodies, from the current candidate pairs.
   virtual double critical_timestep(const Scene& scene) const = 0;
@@ -115,11 +116,19 @@ class ContactForces final : public ContactModel {
   void sync(const NeighborList& nl) override {
     merge(pairs_, state_, nl.particle_pairs());
     merge(wall_pairs_, wall_state_, nl.wall_pairs());
+    chunk_threads_ = 0;
   }
 
-  void compute(Scene& scene) override {
-    Particles& p = scene.particles;
-    const double dt = scene.dt;
+  void compute(Scene& scene, int threads) override {
+    if (threads > 1 && threads < 255 && pairs_.size() > 1024)
+      particle_forces_parallel(scene.particles, scene.dt, threads);
+    else
+      particle_forces_serial(scene.particles, scene.dt);
+    wall_forces(scene);
+  }
+
+  // One pass: each contact's force is added to both particles as soon as it is computed.
+  void particle_forces_serial(Particles& p, double dt) {
     const uint32_t* fi = pairs_.first.data();
     const uint32_t* fj = pairs_.second.data();
     State* st = state_.data();
@@ -144,6 +153,67 @@ class ContactForces final : public ContactModel {
       torque[i] += -k.ri * f.fs - f.moment;
       torque[j] += -k.rj * f.fs + f.moment;
     }
+  }
+
+  // Contacts are split into one contiguous chunk per thread, each run like the serial pass. A particle is
+  // written directly only by the lowest chunk that touches it (its owner); a higher chunk leaves its share
+  // for that particle in a slot, and the slots are added afterwards in contact order. Every particle thus
+  // receives its contributions in ascending contact order, as in the serial pass: the sums are bit-identical.
+  void particle_forces_parallel(Particles& p, double dt, int threads) {
+    if (chunk_threads_ != threads || owner_.size() != p.size()) plan_chunks(p.size(), threads);
+    const uint32_t* fi = pairs_.first.data();
+    const uint32_t* fj = pairs_.second.data();
+    State* st = state_.data();
+    Vec2* force = p.force.data();
+    double* torque = p.torque.data();
+    const uint8_t* owner = owner_.data();
+#pragma omp parallel num_threads(threads)
+    {
+#pragma omp for schedule(static, 1)
+      for (int t = 0; t < threads; ++t) {
+        std::vector<Slot>& slots = slots_[size_t(t)];
+        slots.clear();
+        for (size_t c = chunk_start_[size_t(t)]; c < chunk_start_[size_t(t) + 1]; ++c) {
+          const uint32_t i = fi[c], j = fj[c];
+          Vec2 n;
+          ContactKinematics k;
+          if (!detail::particle_pair_kinematics(p, i, j, dt, n, k)) {
+            if (!Law::acts_apart(st[c])) {
+              Law::separate(st[c]);
+              continue;
+            }
+            fill_apart(p, i, j, dt, n, k);
+          }
+          const ContactForce f = Law::force(k, st[c], pp_);
+          const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
+          const double ti = -k.ri * f.fs - f.moment, tj = -k.rj * f.fs + f.moment;
+          if (owner[j] == t) {
+            force[j] += fj_vec;
+            torque[j] += tj;
+          } else {
+            slots.push_back({j, fj_vec, tj});
+          }
+          if (owner[i] == t) {
+            force[i] -= fj_vec;
+            torque[i] += ti;
+          } else {
+            slots.push_back({i, -fj_vec, ti});
+          }
+        }
+      }
+    }
+    for (int t = 1; t < threads; ++t)
+      for (const Slot& sl : slots_[size_t(t)]) {
+        force[sl.particle] += sl.force;
+        torque[sl.particle] += sl.torque;
+      }
+  }
+
+  void wall_forces(Scene& scene) {
+    Particles& p = scene.particles;
+    const double dt = scene.dt;
+    Vec2* force = p.force.data();
+    double* torque = p.torque.data();
     for (auto& w : scene.walls) {
       w.force.setZero();
       w.normal_stiffness = 0;
@@ -265,6 +335,7 @@ class ContactForces final : public ContactModel {
     pl.second = b.second;
     st.resize(pl.size());
     if (!st.empty()) std::memcpy(st.data(), b.values.data(), st.size() * sizeof(State));
+    chunk_threads_ = 0;
   }
 
  private:
@@ -322,9 +393,33 @@ class ContactForces final : public ContactModel {
     state = std::move(out_state);
   }
 
+  struct Slot {
+    uint32_t particle;
+    Vec2 force;
+    double torque;
+  };
+
+  void plan_chunks(size_t n, int threads) {
+    chunk_threads_ = threads;
+    chunk_start_.assign(size_t(threads) + 1, 0);
+    for (int t = 0; t <= threads; ++t) chunk_start_[size_t(t)] = pairs_.size() * size_t(t) / size_t(threads);
+    owner_.assign(n, uint8_t(255));
+    for (int t = threads - 1; t >= 0; --t)
+      for (size_t c = chunk_start_[size_t(t)]; c < chunk_start_[size_t(t) + 1]; ++c) {
+        owner_[pairs_.first[c]] = uint8_t(t);
+        owner_[pairs_.second[c]] = uint8_t(t);
+      }
+    slots_.resize(size_t(threads));
+  }
+
   typename Law::Params pp_, pw_;
   PairList pairs_, wall_pairs_;
   std::vector<State> state_, wall_state_;
+  // Threaded pass: contact chunk bounds, each particle's owning chunk, per-chunk slots (reused every step).
+  int chunk_threads_ = 0;
+  std::vector<size_t> chunk_start_;
+  std::vector<uint8_t> owner_;
+  std::vector<std::vector<Slot>> slots_;
 };
 
 }  // namespace rockdem

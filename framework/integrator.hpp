@@ -20,15 +20,16 @@ inline double damped(double f, double v, double alpha) {
 }
 
 template <bool Rotation>
-MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref) {
-  MotionStats st;
-  const size_t n = p.size();
+MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, int threads) {
+  double max_disp2 = 0, max_step2 = 0;  // max is exact in any order: thread count does not matter
+  const long n = long(p.size());
   Vec2* pos = p.pos.data();
   Vec2* vel = p.vel.data();
   const Vec2* force = p.force.data();
   const double* inv_m = p.inv_mass.data();
   const uint8_t* fixed = p.fixed.data();
-  for (size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_disp2, max_step2) if (threads > 1)
+  for (long i = 0; i < n; ++i) {
     Vec2 v = vel[i];
     const Vec2 f = force[i];
     if (fixed[i] == 0) {
@@ -41,20 +42,21 @@ MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref) {
     vel[i] = v;
     const Vec2 step = v * dt;
     pos[i] += step;
-    st.max_step2 = std::max(st.max_step2, step.squaredNorm());
-    st.max_disp2 = std::max(st.max_disp2, (pos[i] - ref[i]).squaredNorm());
+    max_step2 = std::max(max_step2, step.squaredNorm());
+    max_disp2 = std::max(max_disp2, (pos[i] - ref[i]).squaredNorm());
   }
   if constexpr (Rotation) {
     double* omega = p.omega.data();
     double* angle = p.angle.data();
     const double* torque = p.torque.data();
     const double* inv_i = p.inv_inertia.data();
-    for (size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+    for (long i = 0; i < n; ++i) {
       if (!(fixed[i] & 4)) omega[i] += damped(torque[i], omega[i], alpha) * inv_i[i] * dt;
       angle[i] += omega[i] * dt;
     }
   }
-  return st;
+  return {max_disp2, max_step2};
 }
 
 }  // namespace rockdem

@@ -218,6 +218,7 @@ RunResult Scenario::run(const RunOptions& opt) {
   sim.log.line("rockdem " + std::string(ROCKDEM_VERSION) + ": scenario " + name_ + " (" + root_.source().file +
                "), seed " + std::to_string(sim.seed));
   Progress progress(!opt.quiet);
+  sim.threads = opt.threads;
   sim.scene.thickness = ctx_.thickness;
   for (auto& r : recorders_) r->begin(rc);
   auto finish_outputs = [&] {

@@ -70,7 +70,7 @@ void Simulation::step(const std::vector<Controller*>& controllers) {
   Particles& p = scene.particles;
   std::fill(p.force.begin(), p.force.end(), Vec2::Zero());
   if (rotation) std::fill(p.torque.begin(), p.torque.end(), 0.0);
-  contacts->compute(scene);
+  contacts->compute(scene, threads);
   auto t2 = clock::now();
   stage_times_[1].seconds += std::chrono::duration<double>(t2 - t1).count();
 
@@ -79,8 +79,8 @@ void Simulation::step(const std::vector<Controller*>& controllers) {
   stage_times_[2].seconds += std::chrono::duration<double>(t3 - t2).count();
 
   const Vec2* ref = neighbors.reference_positions().data();
-  MotionStats ms = rotation ? integrate<true>(p, scene.dt, scene.local_damping, ref)
-                            : integrate<false>(p, scene.dt, scene.local_damping, ref);
+  MotionStats ms = rotation ? integrate<true>(p, scene.dt, scene.local_damping, ref, threads)
+                            : integrate<false>(p, scene.dt, scene.local_damping, ref, threads);
   for (Wall& w : scene.walls) {
     Vec2 d = w.velocity * scene.dt;
     w.a += d;

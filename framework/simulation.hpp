@@ -30,6 +30,7 @@ class Simulation {
   NeighborList neighbors;
   Logger log;
   uint64_t seed = 1;
+  int threads = 1;  // results are bit-identical for any count
 
   // Neighbour skin; 0 means automatic (a quarter of the mean radius).
   double skin_setting = 0;

@@ -125,3 +125,26 @@ TEST_CASE("specimen: a run started from the saved specimen continues exactly as 
   REQUIRE(resumed.rows.size() == full_shear.size());
   for (size_t k = 0; k < full_shear.size(); ++k) REQUIRE(resumed.rows[k] == full_shear[k]);
 }
+
+TEST_CASE("determinism: 1 and 2 threads give bit-identical states", "[e2e][threads]") {
+  // The 10,000-disc benchmark scene, large enough for the threaded contact pass to split the work.
+  const std::string bench = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/bench/granular_10k.yaml";
+  std::vector<std::vector<Vec2>> positions;
+  std::vector<std::string> series;
+  for (int threads : {1, 2}) {
+    std::string out = test::temp_dir("threads_" + std::to_string(threads));
+    auto r = test::run_cli("run " + bench + " --set phases.0.stop.steps=400 --set recorders.0.every=50 --threads " +
+                           std::to_string(threads) + " --quiet --out " + out);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    Simulation sim;
+    sim.contacts = test::make_law("linear", "{kn: 1.0e5}");
+    std::string note;
+    load_state(out + "/run.h5", sim, note);
+    positions.push_back(sim.scene.particles.pos);
+    series.push_back(test::read_text(out + "/series.csv"));
+  }
+  REQUIRE(positions[0].size() == 10000);
+  CHECK(std::memcmp(positions[0].data(), positions[1].data(), positions[0].size() * sizeof(Vec2)) == 0);
+  CHECK(series[0] == series[1]);
+}
