@@ -1,8 +1,11 @@
 // `series`: one row of boundary and contact measurements every N steps, to series.csv.
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 
 #include "framework/csv.hpp"
 #include "framework/registry.hpp"
+#include "framework/svg_plot.hpp"
 
 namespace rockdem {
 
@@ -10,11 +13,12 @@ namespace {
 
 class Series final : public Recorder {
  public:
-  Series(uint64_t every, std::string file) : every_(every), file_(std::move(file)) {}
+  Series(uint64_t every, std::string file, bool plot) : every_(every), file_(std::move(file)), plot_(plot) {}
   uint64_t interval() const override { return every_; }
 
   void begin(const RunContext& ctx) override {
     if (ctx.run_dir.empty()) return;
+    run_dir_ = ctx.run_dir;
     csv_.open(ctx.run_dir + "/" + file_,
               {"phase", "step", "time[s]", "axial_strain[-]", "lateral_strain[-]", "volumetric_strain[-]",
                "width[m]", "height[m]", "stress_left[Pa]", "stress_right[Pa]", "stress_bottom[Pa]",
@@ -33,14 +37,51 @@ class Series final : public Recorder {
       << m.axial_stress << ',' << m.lateral_stress << ',' << m.deviator << ',' << m.sxx << ',' << m.syy << ','
       << m.sxy << ',' << m.contacts << ',' << m.wall_contacts << ',' << m.coordination << ','
       << m.kinetic_energy << ',' << m.strain_energy << ',' << m.unbalanced_ratio << '\n';
+    if (plot_ && m.box) {
+      if (curves_.empty() || curves_.back().phase != phase) curves_.push_back({phase, {}, {}, {}, {}});
+      Curve& c = curves_.back();
+      c.axial.push_back(100 * m.axial_strain);
+      c.deviator.push_back(m.deviator / 1e6);
+      c.volumetric.push_back(100 * m.volumetric_strain);
+      c.lateral.push_back(m.lateral_stress / 1e6);
+    }
   }
 
-  void finish() override { csv_.finish(); }
+  void finish() override {
+    csv_.finish();
+    if (plot_ && !run_dir_.empty() && !curves_.empty()) write_plot();
+  }
 
  private:
+  // The stress–strain picture beside the table: deviator, volumetric strain and lateral stress against
+  // axial strain, one line per phase (each phase measures strain from its own start).
+  void write_plot() const {
+    svg::Chart q{"deviatoric stress", "axial strain [%]", "q = axial - lateral stress [MPa]", {}};
+    svg::Chart v{"volumetric strain (compression positive)", "axial strain [%]", "volumetric strain [%]", {}};
+    svg::Chart l{"lateral stress", "axial strain [%]", "lateral stress [MPa]", {}};
+    for (const Curve& c : curves_) {
+      q.lines.push_back({c.phase, c.axial, c.deviator});
+      v.lines.push_back({c.phase, c.axial, c.volumetric});
+      l.lines.push_back({c.phase, c.axial, c.lateral});
+    }
+    std::string path = run_dir_ + "/" + std::filesystem::path(file_).stem().string() + ".svg";
+    {
+      std::ofstream out(path + ".part");
+      out << svg::document({q, v, l});
+    }
+    std::filesystem::rename(path + ".part", path);
+  }
+
+  struct Curve {
+    std::string phase;
+    std::vector<double> axial, deviator, volumetric, lateral;
+  };
   uint64_t every_;
   std::string file_;
+  bool plot_;
+  std::string run_dir_;
   CsvWriter csv_;
+  std::vector<Curve> curves_;
 };
 
 }  // namespace
@@ -49,9 +90,10 @@ void register_recorders(Catalog& c) {
   ParamTable t;
   t.integer("every", "steps between rows").def(int64_t(200)).min(1);
   t.string("file", "file name in the run folder").def("series.csv");
+  t.boolean("plot", "also draw the stress–strain curves (same name, .svg)").def(true);
   c.recorders.add({"series", "strains, wall stresses, contact stress tensor, coordination, energies", t,
                    [](const Params& p, const BuildContext&) -> std::unique_ptr<Recorder> {
-                     return std::make_unique<Series>(uint64_t(p.integer("every")), p.str("file"));
+                     return std::make_unique<Series>(uint64_t(p.integer("every")), p.str("file"), p.flag("plot"));
                    }});
 }
 

@@ -1,0 +1,95 @@
+#pragma once
+// Line charts as standalone SVG files: axes with round-number ticks, one polyline per series, a legend.
+// Enough for the pictures a run leaves (stress–strain curves); opens in any browser.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace rockdem::svg {
+
+struct Line {
+  std::string name;
+  std::vector<double> x, y;
+};
+
+struct Chart {
+  std::string title, x_label, y_label;
+  std::vector<Line> lines;
+};
+
+namespace detail {
+inline std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+inline double nice_step(double span, int target) {
+  double raw = span / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (raw <= m * mag) return m * mag;
+  return 10 * mag;
+}
+inline const char* color(size_t k) {
+  static const char* palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"};
+  return palette[k % 7];
+}
+}  // namespace detail
+
+// Draws `chart` into the box (x0, y0, w, h) of an SVG document.
+inline std::string draw(const Chart& c, double x0, double y0, double w, double h) {
+  using detail::num;
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (const auto& l : c.lines)
+    for (size_t k = 0; k < l.x.size(); ++k) {
+      if (!std::isfinite(l.x[k]) || !std::isfinite(l.y[k])) continue;
+      xmin = std::min(xmin, l.x[k]), xmax = std::max(xmax, l.x[k]);
+      ymin = std::min(ymin, l.y[k]), ymax = std::max(ymax, l.y[k]);
+    }
+  if (xmin > xmax) xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+  if (xmax - xmin < 1e-300) xmax = xmin + 1;
+  if (ymax - ymin < 1e-300) ymax = ymin + 1;
+  const double xs = detail::nice_step(xmax - xmin, 6), ys = detail::nice_step(ymax - ymin, 6);
+  xmin = std::floor(xmin / xs) * xs, xmax = std::ceil(xmax / xs) * xs;
+  ymin = std::floor(ymin / ys) * ys, ymax = std::ceil(ymax / ys) * ys;
+  const double L = x0 + 70, R = x0 + w - 20, T = y0 + 30, B = y0 + h - 45;
+  auto px = [&](double x) { return L + (x - xmin) / (xmax - xmin) * (R - L); };
+  auto py = [&](double y) { return B - (y - ymin) / (ymax - ymin) * (B - T); };
+  std::string s;
+  s += "<text x='" + num((L + R) / 2) + "' y='" + num(y0 + 18) + "' text-anchor='middle' font-size='14'>" + c.title + "</text>\n";
+  s += "<rect x='" + num(L) + "' y='" + num(T) + "' width='" + num(R - L) + "' height='" + num(B - T) +
+       "' fill='none' stroke='#444'/>\n";
+  for (double x = xmin; x <= xmax + 0.5 * xs; x += xs) {
+    s += "<line x1='" + num(px(x)) + "' y1='" + num(T) + "' x2='" + num(px(x)) + "' y2='" + num(B) + "' stroke='#ddd'/>\n";
+    s += "<text x='" + num(px(x)) + "' y='" + num(B + 15) + "' text-anchor='middle' font-size='11'>" + num(x) + "</text>\n";
+  }
+  for (double y = ymin; y <= ymax + 0.5 * ys; y += ys) {
+    s += "<line x1='" + num(L) + "' y1='" + num(py(y)) + "' x2='" + num(R) + "' y2='" + num(py(y)) + "' stroke='#ddd'/>\n";
+    s += "<text x='" + num(L - 5) + "' y='" + num(py(y) + 4) + "' text-anchor='end' font-size='11'>" + num(y) + "</text>\n";
+  }
+  s += "<text x='" + num((L + R) / 2) + "' y='" + num(B + 35) + "' text-anchor='middle' font-size='12'>" + c.x_label + "</text>\n";
+  s += "<text transform='translate(" + num(x0 + 15) + "," + num((T + B) / 2) + ") rotate(-90)' text-anchor='middle' font-size='12'>" +
+       c.y_label + "</text>\n";
+  for (size_t k = 0; k < c.lines.size(); ++k) {
+    const Line& l = c.lines[k];
+    std::string pts;
+    for (size_t q = 0; q < l.x.size(); ++q)
+      if (std::isfinite(l.x[q]) && std::isfinite(l.y[q])) pts += num(px(l.x[q])) + "," + num(py(l.y[q])) + " ";
+    s += "<polyline fill='none' stroke='" + std::string(detail::color(k)) + "' stroke-width='1.5' points='" + pts + "'/>\n";
+    s += "<text x='" + num(R - 10) + "' y='" + num(T + 16 + 14 * double(k)) + "' text-anchor='end' font-size='11' fill='" +
+         detail::color(k) + "'>" + l.name + "</text>\n";
+  }
+  return s;
+}
+
+// Charts stacked vertically in one document.
+inline std::string document(const std::vector<Chart>& charts, double width = 640, double chart_height = 320) {
+  std::string s = "<svg xmlns='http://www.w3.org/2000/svg' width='" + detail::num(width) + "' height='" +
+                  detail::num(chart_height * double(charts.size())) + "' font-family='sans-serif'>\n" +
+                  "<rect width='100%' height='100%' fill='white'/>\n";
+  for (size_t k = 0; k < charts.size(); ++k) s += draw(charts[k], 0, chart_height * double(k), width, chart_height);
+  return s + "</svg>\n";
+}
+
+}  // namespace rockdem::svg
