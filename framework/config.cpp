@@ -230,7 +230,7 @@ std::string ParamSpec::default_text() const {
 std::string ParamSpec::range_text() const {
   if (!choices.empty()) {
     std::string s;
-    for (size_t i = 0; i < choices.size(); ++i) s += (i ? " | " : "") + choices[i];
+    for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];
     return s;
   }
   if (!min && !max) return "";

@@ -1,4 +1,4 @@
-# expect: material.mass_model: 'cube' is not allowed, expected one of: disc | sphere
+# expect: material.mass_model: 'cube' is not allowed, expected one of: disc, sphere
 name: bad
 seed: 1
 material:
