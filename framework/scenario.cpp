@@ -263,8 +263,8 @@ RunResult Scenario::run(const RunOptions& opt) {
     throw;
   }
   result.particles = sim.scene.particles.size();
-  StrainReference none;
-  result.contacts = measure(sim, none).contacts;
+  result.final = measure(sim, StrainReference{});
+  result.contacts = result.final.contacts;
   result.stages = sim.stage_times();
   std::ostringstream os;
   os << "done: " << result.phase_steps << " steps in " << result.phase_seconds << " s; stage times:";

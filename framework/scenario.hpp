@@ -24,6 +24,7 @@ struct RunResult {
   size_t particles = 0, contacts = 0;
   std::vector<PhaseOutcome> phases;
   std::array<StageTime, 4> stages{};
+  Measures final;  // measurements of the final state (for comparing a benchmark's physics with a peer's)
 };
 
 class Scenario {

@@ -113,7 +113,7 @@ int cmd_bench(const Args& a) {
                 sc.name().c_str(), r.particles, r.contacts, (unsigned long long)r.phase_steps, r.phase_seconds, us,
                 a.threads);
     for (const auto& st : r.stages) std::printf(", \"seconds_%s\": %.6f", st.name, st.seconds);
-    std::printf("}\n");
+    std::printf(", \"kinetic_energy\": %.9g, \"coordination\": %.6f}\n", r.final.kinetic_energy, r.final.coordination);
   } else {
     std::printf("scenario            %s\nparticles           %zu\ncontacts            %zu\nsteps               %llu\n"
                 "wall seconds        %.3f\nus per particle-step %.4f\nthreads             %d\n",
@@ -121,6 +121,9 @@ int cmd_bench(const Args& a) {
                 a.threads);
     for (const auto& st : r.stages)
       std::printf("  stage %-12s %.3f s (%.1f %%)\n", st.name, st.seconds, 100 * st.seconds / r.phase_seconds);
+    // The physics of the final state, so a speed figure can be checked against the peer's result.
+    std::printf("kinetic energy      %.6g J\ncoordination        %.4f (particle and wall contacts per particle)\n",
+                r.final.kinetic_energy, r.final.coordination);
   }
   return 0;
 }

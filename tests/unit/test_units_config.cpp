@@ -84,3 +84,18 @@ TEST_CASE("list: every registered component prints its parameter table", "[cli]"
     CHECK_THAT(r.output, Catch::Contains(std::string("`") + name + "`"));
   CHECK_THAT(r.output, Catch::Contains("| friction | Coulomb friction coefficient μ | - | 0.5 | >= 0 |"));
 }
+
+TEST_CASE("docs: the README's table names every registered component", "[docs]") {
+  const std::string readme = test::read_text(std::string(ROCKDEM_TESTS_DIR) + "/../README.md");
+  const Catalog& c = Catalog::get();
+  auto check = [&](const auto& reg) {
+    for (const auto& e : reg.entries) {
+      INFO(e.name);
+      CHECK_THAT(readme, Catch::Contains("| `" + e.name + "` |"));
+    }
+  };
+  check(c.packers);
+  check(c.contact_laws);
+  check(c.controllers);
+  check(c.recorders);
+}
