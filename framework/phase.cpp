@@ -58,6 +58,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
   const StopRule& stop = phase.stop;
   const bool needs_measures = stop.axial_strain || stop.peak_drop || stop.equilibrium;
   double peak = -1e300;
+  double measured_fraction = -1, first_ratio = -1;  // progress estimates from the last check
   PhaseOutcome out;
   Measures m = measure(sim, ref);
   for (Recorder* r : hooks.recorders) r->record(sim, phase.name, m);
@@ -73,7 +74,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
       for (Recorder* r : hooks.recorders)
         if (n % r->interval() == 0) r->record(sim, phase.name, m);
 
-    double fraction = -1;
+    double fraction = measured_fraction;
     if (stop.steps) fraction = std::max(fraction, double(n) / double(*stop.steps));
     if (stop.time) fraction = std::max(fraction, (scene.time - start_time) / *stop.time);
 
@@ -81,14 +82,22 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
     if (stop.steps && n >= *stop.steps) reason = "steps reached";
     if (stop.time && scene.time - start_time >= *stop.time) reason = "time reached";
     if (check_now && needs_measures) {
+      measured_fraction = -1;
       if (stop.axial_strain) {
-        fraction = std::max(fraction, m.axial_strain / *stop.axial_strain);
+        measured_fraction = std::max(measured_fraction, m.axial_strain / *stop.axial_strain);
         if (m.axial_strain >= *stop.axial_strain) reason = "axial strain reached";
       }
       if (stop.peak_drop) {
         peak = std::max(peak, m.deviator);
         if (peak > 0 && m.deviator <= (1 - *stop.peak_drop) * peak) reason = "stress fell below the peak";
       }
+      if (stop.equilibrium && m.unbalanced_ratio > 0) {
+        // Progress toward equilibrium on a log scale: the ratio falls roughly exponentially.
+        if (first_ratio < 0) first_ratio = std::max(m.unbalanced_ratio, 10 * *stop.equilibrium);
+        measured_fraction = std::max(measured_fraction, std::log(first_ratio / m.unbalanced_ratio) /
+                                                            std::log(first_ratio / *stop.equilibrium));
+      }
+      fraction = std::max(fraction, measured_fraction);
       if (stop.equilibrium && m.unbalanced_ratio < *stop.equilibrium) {
         double err = 0;
         for (Controller* c : controllers) err = std::max(err, c->relative_error(scene));
@@ -99,7 +108,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
       reason = "max_steps reached before the stop condition";
       out.reached_limit = true;
     }
-    if (hooks.progress && (n & 255) == 0) hooks.progress->update(n, std::min(fraction, 1.0));
+    if (hooks.progress && (n & 255) == 0) hooks.progress->update(n, std::clamp(fraction, -1.0, 1.0));
     if (!reason.empty()) {
       out.steps = n;
       out.reason = reason;
