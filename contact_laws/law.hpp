@@ -7,6 +7,8 @@
 // Frame: n is the unit normal from body i to body j, s = n rotated by +90°. The force on j is fn·n + fs·s and
 // the force on i is its opposite; fn > 0 is compression. The moment acts on j (+moment) and on i (−moment).
 // Because the stored shear force and moment are scalars in this frame, they rotate with the contact.
+#include <cstdint>
+
 namespace rockdem {
 
 struct ContactKinematics {
@@ -22,10 +24,28 @@ struct ContactKinematics {
   double effective_mass() const { return 1.0 / (inv_mi + inv_mj); }
 };
 
+// How a bond failed; recorded in events.csv and run.h5.
+enum class BreakMode : uint8_t { none = 0, tension, shear, rolling, compression, combined };
+inline const char* break_mode_name(BreakMode m) {
+  switch (m) {
+    case BreakMode::tension: return "tension";
+    case BreakMode::shear: return "shear";
+    case BreakMode::rolling: return "rolling";
+    case BreakMode::compression: return "compression";
+    case BreakMode::combined: return "combined";
+    default: return "none";
+  }
+}
+
 struct ContactForce {
   double fn = 0;      // normal force, compression positive
   double fs = 0;      // shear force along s, acting on j
   double moment = 0;  // contact moment acting on j
+  BreakMode broke = BreakMode::none;  // set on the step a bond breaks
+  double break_fn = 0, break_fs = 0, break_moment = 0;  // the loads that broke it
 };
+
+// Bond status kept in a law's state (as a double, so that the state stays plain doubles).
+enum BondStatus : int { unbonded = 0, bonded = 1, broken = 2 };
 
 }  // namespace rockdem

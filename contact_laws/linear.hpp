@@ -1,35 +1,28 @@
 #pragma once
 // `linear`: linear normal spring (no tension) with an incremental shear spring capped by Coulomb friction,
-// optional viscous dashpots (MODEL.md, "Unbonded contact"). The friction cap applies to the spring force;
-// the dashpot force is added beside it, as in PFC's linear model.
+// optional viscous dashpots and optional rolling resistance (MODEL.md, "Unbonded contact" and "Rolling
+// resistance"). The friction cap applies to the spring force; the dashpot force is added beside it, as in
+// PFC's linear model.
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <type_traits>
 
 #include "contact_laws/law.hpp"
+#include "contact_laws/rolling.hpp"
 #include "framework/config.hpp"
 
 namespace rockdem {
 
-struct LinearLaw {
-  static constexpr const char* name = "linear";
-  static constexpr const char* summary = "linear spring, no tension, Coulomb friction, optional dashpots";
+struct LinearParams {
+  double kn = 0, ks = 0, friction = 0;
+  // Dashpot coefficients: c = ratio·2√(m_eff·k) or c = gamma·m_eff (LAMMPS gran/hooke form).
+  double damping_ratio_n = 0, damping_ratio_s = 0, gamma_n = 0, gamma_s = 0;
+  bool dashpots = false;
+  bool dashpot_tension = true;  // false: the total normal force is clipped at zero (no sticking)
+  RollingParams rolling;
 
-  struct Params {
-    double kn = 0, ks = 0, friction = 0;
-    // Dashpot coefficients: c = ratio·2√(m_eff·k) or c = gamma·m_eff (LAMMPS gran/hooke form).
-    double damping_ratio_n = 0, damping_ratio_s = 0, gamma_n = 0, gamma_s = 0;
-    bool dashpots = false;
-    bool dashpot_tension = true;  // false: the total normal force is clipped at zero (no sticking)
-  };
-
-  struct State {
-    double fn;  // total normal force last step (spring + dashpot), kept for stresses and energy
-    double fs;  // shear force along s: spring part, carried from step to step
-  };
-  static constexpr const char* state_fields[] = {"fn", "fs"};
-
-  static ParamTable table() {
-    ParamTable t;
+  static void add_params(ParamTable& t, bool with_rolling) {
     t.number("kn", units::stiffness, "normal stiffness (or give modulus)").optional().above(0);
     t.number("ks", units::stiffness, "shear stiffness (default kn / stiffness_ratio)").optional().min(0);
     t.number("modulus", units::stress, "contact modulus E_c: kn = thickness·E_c").optional().above(0);
@@ -40,13 +33,15 @@ struct LinearLaw {
     t.number("gamma_n", units::rate, "normal dashpot as c = γn·m_eff (LAMMPS form)").def(0.0).min(0);
     t.number("gamma_s", units::rate, "shear dashpot as c = γs·m_eff (LAMMPS form)").def(0.0).min(0);
     t.boolean("dashpot_tension", "the dashpot may pull (total normal force below zero)").def(true);
-    return t;
+    if (!with_rolling) return;
+    t.choice("rolling", {"none", "jiang2005", "rrlinear"}, "rolling resistance").def("none");
+    t.number("rolling_width_factor", units::none, "jiang2005: width B = β_r·r̄ of the contact strip").def(1.0).above(0);
+    t.number("rolling_friction", units::none, "rrlinear: rolling friction μ_r").def(0.1).min(0);
   }
 
-  static Params parse(const rockdem::Params& p, double thickness) {
-    Params out;
-    if (p.has("kn") == p.has("modulus"))
-      p.block().fail("give exactly one of kn (N/m) or modulus (Pa)");
+  static LinearParams parse(const rockdem::Params& p, double thickness) {
+    LinearParams out;
+    if (p.has("kn") == p.has("modulus")) p.block().fail("give exactly one of kn (N/m) or modulus (Pa)");
     out.kn = p.has("kn") ? p.num("kn") : thickness * p.num("modulus");
     out.ks = p.has("ks") ? p.num("ks") : out.kn / p.num("stiffness_ratio");
     out.friction = p.num("friction");
@@ -58,15 +53,56 @@ struct LinearLaw {
       p.node("gamma_n").fail("give dashpots either as damping ratios or as gamma, not both");
     out.dashpots = out.damping_ratio_n > 0 || out.damping_ratio_s > 0 || out.gamma_n > 0 || out.gamma_s > 0;
     out.dashpot_tension = p.flag("dashpot_tension");
+    if (p.has("rolling_width_factor")) out.rolling.width_factor = p.num("rolling_width_factor");
+    if (p.has("rolling_friction")) out.rolling.friction = p.num("rolling_friction");
     return out;
   }
+};
 
-  static bool needs_rotation(const Params& p) { return p.friction > 0; }
+template <class Rolling>
+struct LinearLaw {
+  static std::string name() { return std::string("linear") + Rolling::suffix; }
+  static constexpr const char* summary = "linear spring, no tension, Coulomb friction, optional dashpots and rolling resistance";
+  static constexpr bool breaks = false;
+  static constexpr bool has_bonds = false;
+
+  using Params = LinearParams;
+  struct StateF {
+    double fn;  // total normal force last step (spring + dashpot), kept for stresses and energy
+    double fs;  // shear force along s: spring part, carried from step to step
+  };
+  struct StateM {
+    double fn, fs;
+    double m;  // rolling moment acting on j
+  };
+  using State = std::conditional_t<Rolling::has_moment, StateM, StateF>;
+  static std::vector<std::string> state_fields() {
+    if constexpr (Rolling::has_moment) return {"fn", "fs", "m"};
+    else return {"fn", "fs"};
+  }
+
+  static ParamTable table() {
+    ParamTable t;
+    Params::add_params(t, true);
+    return t;
+  }
+  static Params parse(const rockdem::Params& p, double thickness) { return Params::parse(p, thickness); }
+
+  static bool needs_rotation(const Params& p) { return p.friction > 0 || Rolling::has_moment; }
   static bool acts_apart(const State&) { return false; }
-  static void separate(State& s) { s = State{0, 0}; }
+  static void separate(State& s) { s = State{}; }
   static double normal_stiffness(const Params& p, const ContactKinematics&) { return p.kn; }
   static double max_normal_stiffness(const Params& p, double, double) { return p.kn; }
   static double max_shear_stiffness(const Params& p, double, double) { return p.ks; }
+  static double max_rotational_stiffness(const Params& p, double rbar) {
+    if constexpr (Rolling::has_moment) return Rolling::rotational_stiffness(p.kn, p.ks, rbar, p.rolling);
+    else return 0;
+  }
+  static double moment_of(const State& s) {
+    if constexpr (Rolling::has_moment) return s.m;
+    else return 0;
+  }
+  static int status_of(const State&) { return unbonded; }
 
   static ContactForce force(const ContactKinematics& k, State& s, const Params& p) {
     double fn_spring = p.kn * k.overlap;
@@ -84,12 +120,21 @@ struct LinearLaw {
       fs -= cs * k.vs;
     }
     s.fn = fn;
-    return {fn, fs, 0.0};
+    double m = 0;
+    if constexpr (Rolling::has_moment) {
+      m = Rolling::moment(s.m, k, fn_spring, p.kn, p.ks, p.rolling);
+      s.m = m;
+    }
+    return {fn, fs, m};
   }
 
   static double strain_energy(const State& s, const ContactKinematics& k, const Params& p) {
     double e = 0.5 * p.kn * k.overlap * k.overlap;
     if (p.ks > 0) e += 0.5 * s.fs * s.fs / p.ks;
+    if constexpr (Rolling::has_moment) {
+      double kr = Rolling::stiffness(p.kn, p.ks, k, p.rolling);
+      if (kr > 0) e += 0.5 * s.m * s.m / kr;
+    }
     return e;
   }
 };

@@ -11,6 +11,7 @@
 
 #include "contact_laws/law.hpp"
 #include "framework/neighbor.hpp"
+#include "framework/random.hpp"
 #include "framework/scene.hpp"
 
 namespace rockdem {
@@ -31,6 +32,29 @@ struct ContactStateBlock {
   std::vector<double> values;  // size() × fields.size()
 };
 
+// A bond that broke: where, how, and under which loads. step and time are stamped by the simulation.
+struct BondEvent {
+  uint64_t step = 0;
+  double time = 0;
+  uint32_t i = 0, j = 0;
+  Vec2 point = Vec2::Zero(), normal = Vec2::Zero();
+  BreakMode mode = BreakMode::none;
+  double fn = 0, fs = 0, moment = 0;
+};
+
+// Which pairs a bond installer bonds: gap below `gap` (negative: overlap), both particles in `groups` (a
+// bit mask; 0 = any) and, optionally, both centres inside a rectangle.
+struct BondSelection {
+  double gap = 0;
+  uint64_t groups = 0;
+  bool region = false;
+  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
+};
+
+struct BondCounts {
+  size_t intact = 0, broken = 0;
+};
+
 class ContactModel {
  public:
   virtual ~ContactModel() = default;
@@ -45,6 +69,22 @@ class ContactModel {
   virtual double critical_timestep(const Scene& scene) const = 0;
   virtual ContactStateBlock save(bool walls) const = 0;
   virtual void load(const ContactStateBlock& block, bool walls) = 0;
+
+  // Bonds, for the laws that have them.
+  virtual bool has_bonds() const = 0;
+  virtual size_t install_bonds(const Scene& scene, const BondSelection& sel, Random& rng) = 0;
+  virtual BondCounts bond_counts() const = 0;
+  // Breaks since the last call, in contact order (the simulation stamps and collects them).
+  std::vector<BondEvent>& pending_events() { return events_; }
+
+  // One particle–particle contact, by its index in the sorted pair list (for the two-particle contact test).
+  virtual size_t pair_count() const = 0;
+  virtual ContactForce pair_force(size_t c) const = 0;
+  virtual int pair_status(size_t c) const = 0;
+  virtual double pair_normal_stiffness(const Scene& scene, size_t c) const = 0;
+
+ protected:
+  std::vector<BondEvent> events_;
 };
 
 namespace detail {
@@ -110,7 +150,7 @@ class ContactForces final : public ContactModel {
 
   ContactForces(typename Law::Params pp, typename Law::Params pw) : pp_(pp), pw_(pw) {}
 
-  std::string law_name() const override { return Law::name; }
+  std::string law_name() const override { return Law::name(); }
   bool needs_rotation() const override { return Law::needs_rotation(pp_) || Law::needs_rotation(pw_); }
 
   void sync(const NeighborList& nl) override {
@@ -147,6 +187,8 @@ class ContactForces final : public ContactModel {
         fill_apart(p, i, j, dt, n, k);
       }
       const ContactForce f = Law::force(k, st[c], pp_);
+      if constexpr (Law::breaks)
+        if (f.broke != BreakMode::none) events_.push_back(event(p, i, j, n, k, f));
       const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
       force[j] += fj_vec;
       force[i] -= fj_vec;
@@ -172,6 +214,7 @@ class ContactForces final : public ContactModel {
 #pragma omp for schedule(static, 1)
       for (int t = 0; t < threads; ++t) {
         std::vector<Slot>& slots = slots_[size_t(t)];
+        std::vector<BondEvent>& chunk_events = chunk_events_[size_t(t)];
         slots.clear();
         for (size_t c = chunk_start_[size_t(t)]; c < chunk_start_[size_t(t) + 1]; ++c) {
           const uint32_t i = fi[c], j = fj[c];
@@ -185,6 +228,8 @@ class ContactForces final : public ContactModel {
             fill_apart(p, i, j, dt, n, k);
           }
           const ContactForce f = Law::force(k, st[c], pp_);
+          if constexpr (Law::breaks)
+            if (f.broke != BreakMode::none) chunk_events.push_back(event(p, i, j, n, k, f));
           const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
           const double ti = -k.ri * f.fs - f.moment, tj = -k.rj * f.fs + f.moment;
           if (owner[j] == t) {
@@ -201,6 +246,10 @@ class ContactForces final : public ContactModel {
           }
         }
       }
+    }
+    for (auto& ce : chunk_events_) {
+      events_.insert(events_.end(), ce.begin(), ce.end());
+      ce.clear();
     }
     for (int t = 1; t < threads; ++t)
       for (const Slot& sl : slots_[size_t(t)]) {
@@ -294,15 +343,16 @@ class ContactForces final : public ContactModel {
       double ks = Law::max_shear_stiffness(pp_, p.radius[i], p.radius[j]);
       kt[i] += std::max(kn, ks);
       kt[j] += std::max(kn, ks);
-      kr[i] += ks * p.radius[i] * p.radius[i];
-      kr[j] += ks * p.radius[j] * p.radius[j];
+      const double krot = Law::max_rotational_stiffness(pp_, 2 * p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]));
+      kr[i] += ks * p.radius[i] * p.radius[i] + krot;
+      kr[j] += ks * p.radius[j] * p.radius[j] + krot;
     }
     for (size_t c = 0; c < wall_pairs_.size(); ++c) {
       const uint32_t i = wall_pairs_.second[c];
       double kn = Law::max_normal_stiffness(pw_, p.radius[i], 0);
       double ks = Law::max_shear_stiffness(pw_, p.radius[i], 0);
       kt[i] += std::max(kn, ks);
-      kr[i] += ks * p.radius[i] * p.radius[i];
+      kr[i] += ks * p.radius[i] * p.radius[i] + Law::max_rotational_stiffness(pw_, p.radius[i]);
     }
     double best = 1e300;
     bool rotation = needs_rotation();
@@ -315,10 +365,57 @@ class ContactForces final : public ContactModel {
     return best;
   }
 
+  bool has_bonds() const override { return Law::has_bonds; }
+
+  size_t install_bonds(const Scene& scene, const BondSelection& sel, Random& rng) override {
+    if constexpr (!Law::has_bonds) {
+      return 0;
+    } else {
+      const Particles& p = scene.particles;
+      size_t made = 0;
+      for (size_t c = 0; c < pairs_.size(); ++c) {
+        const uint32_t i = pairs_.first[c], j = pairs_.second[c];
+        if (Law::status_of(state_[c]) == bonded) continue;
+        const double gap = (p.pos[j] - p.pos[i]).norm() - p.radius[i] - p.radius[j];
+        if (gap >= sel.gap) continue;
+        if (sel.groups && (!(p.groups[i] & sel.groups) || !(p.groups[j] & sel.groups))) continue;
+        if (sel.region) {
+          auto inside = [&](const Vec2& x) {
+            return x.x() >= sel.lo.x() && x.x() <= sel.hi.x() && x.y() >= sel.lo.y() && x.y() <= sel.hi.y();
+          };
+          if (!inside(p.pos[i]) || !inside(p.pos[j])) continue;
+        }
+        const double factor = pp_.scatter.draw(rng);  // draws nothing without scatter
+        Law::make_bond(state_[c], -gap, factor);
+        ++made;
+      }
+      return made;
+    }
+  }
+
+  BondCounts bond_counts() const override {
+    BondCounts b;
+    for (const State& s : state_) {
+      const int st = Law::status_of(s);
+      b.intact += st == bonded;
+      b.broken += st == broken;
+    }
+    return b;
+  }
+
+  size_t pair_count() const override { return pairs_.size(); }
+  ContactForce pair_force(size_t c) const override {
+    return {state_[c].fn, state_[c].fs, Law::moment_of(state_[c])};
+  }
+  int pair_status(size_t c) const override { return Law::status_of(state_[c]); }
+  double pair_normal_stiffness(const Scene& scene, size_t c) const override {
+    return Law::max_normal_stiffness(pp_, scene.particles.radius[pairs_.first[c]], scene.particles.radius[pairs_.second[c]]);
+  }
+
   ContactStateBlock save(bool walls) const override {
     ContactStateBlock b;
-    b.law = Law::name;
-    for (const char* f : Law::state_fields) b.fields.push_back(f);
+    b.law = Law::name();
+    b.fields = Law::state_fields();
     const PairList& pl = walls ? wall_pairs_ : pairs_;
     const std::vector<State>& st = walls ? wall_state_ : state_;
     b.first = pl.first;
@@ -410,6 +507,21 @@ class ContactForces final : public ContactModel {
         owner_[pairs_.second[c]] = uint8_t(t);
       }
     slots_.resize(size_t(threads));
+    chunk_events_.resize(size_t(threads));
+  }
+
+  static BondEvent event(const Particles& p, uint32_t i, uint32_t j, const Vec2& n, const ContactKinematics& k,
+                         const ContactForce& f) {
+    BondEvent e;
+    e.i = i;
+    e.j = j;
+    e.normal = n;
+    e.point = p.pos[i] + (k.ri - 0.5 * k.overlap) * n;
+    e.mode = f.broke;
+    e.fn = f.break_fn;
+    e.fs = f.break_fs;
+    e.moment = f.break_moment;
+    return e;
   }
 
   typename Law::Params pp_, pw_;
@@ -420,6 +532,7 @@ class ContactForces final : public ContactModel {
   std::vector<size_t> chunk_start_;
   std::vector<uint8_t> owner_;
   std::vector<std::vector<Slot>> slots_;
+  std::vector<std::vector<BondEvent>> chunk_events_;
 };
 
 }  // namespace rockdem

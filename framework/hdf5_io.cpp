@@ -198,6 +198,38 @@ void save_state(const std::string& path, const Simulation& sim) {
       f.write("walls/inward_normal", inward.data(), s.walls.size(), 2);
       f.write("walls/velocity", vel.data(), s.walls.size(), 2);
       f.write("walls/force", force.data(), s.walls.size(), 2);
+      {
+        // Bond breaks, one row each (events.csv holds the same table).
+        const auto& ev = sim.events;
+        std::vector<uint64_t> step;
+        std::vector<uint32_t> pi, pj;
+        std::vector<uint8_t> mode;
+        std::vector<double> time, point, normal, fn, fs, mom;
+        for (const BondEvent& e : ev) {
+          step.push_back(e.step);
+          time.push_back(e.time);
+          pi.push_back(e.i);
+          pj.push_back(e.j);
+          point.insert(point.end(), {e.point.x(), e.point.y()});
+          normal.insert(normal.end(), {e.normal.x(), e.normal.y()});
+          mode.push_back(uint8_t(e.mode));
+          fn.push_back(e.fn);
+          fs.push_back(e.fs);
+          mom.push_back(e.moment);
+        }
+        f.group("events");
+        f.attr("events", "modes", std::string("1 tension, 2 shear, 3 rolling, 4 compression, 5 combined"));
+        f.write("events/step", step.data(), ev.size());
+        f.write("events/time", time.data(), ev.size());
+        f.write("events/particle_i", pi.data(), ev.size());
+        f.write("events/particle_j", pj.data(), ev.size());
+        f.write("events/point", point.data(), ev.size(), 2);
+        f.write("events/normal", normal.data(), ev.size(), 2);
+        f.write("events/mode", mode.data(), ev.size());
+        f.write("events/normal_force", fn.data(), ev.size());
+        f.write("events/shear_force", fs.data(), ev.size());
+        f.write("events/moment", mom.data(), ev.size());
+      }
       write_contacts(f, "contacts", sim.contacts->save(false));
       write_contacts(f, "wall_contacts", sim.contacts->save(true));
     }
@@ -258,6 +290,25 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
       wall.inward = Vec2(inward[2 * w], inward[2 * w + 1]);
       wall.velocity = Vec2(vel[2 * w], vel[2 * w + 1]);
       wall.force = Vec2(force[2 * w], force[2 * w + 1]);
+    }
+    sim.events.clear();
+    if (f.exists("events")) {
+      auto step = f.read<uint64_t>("events/step");
+      auto time = f.read<double>("events/time");
+      auto pi = f.read<uint32_t>("events/particle_i");
+      auto pj = f.read<uint32_t>("events/particle_j");
+      auto point = f.read<double>("events/point");
+      auto normal = f.read<double>("events/normal");
+      auto mode = f.read<uint8_t>("events/mode");
+      auto fn = f.read<double>("events/normal_force");
+      auto fs = f.read<double>("events/shear_force");
+      auto mom = f.read<double>("events/moment");
+      const size_t ne = step.size();
+      if (time.size() != ne || pi.size() != ne || point.size() != 2 * ne || mode.size() != ne || mom.size() != ne)
+        throw H5Error("events are inconsistent");
+      for (size_t k = 0; k < ne; ++k)
+        sim.events.push_back({step[k], time[k], pi[k], pj[k], Vec2(point[2 * k], point[2 * k + 1]),
+                              Vec2(normal[2 * k], normal[2 * k + 1]), BreakMode(mode[k]), fn[k], fs[k], mom[k]});
     }
     for (const char* g : {"contacts", "wall_contacts"}) {
       ContactStateBlock b = read_contacts(f, g);

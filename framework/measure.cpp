@@ -68,6 +68,11 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
     unbalanced += p.force[i].norm();
   }
   m.kinetic_energy = ke;
+  if (sim.contacts->has_bonds()) {
+    BondCounts b = sim.contacts->bond_counts();
+    m.bonds_intact = b.intact;
+    m.bonds_broken = b.broken;
+  }
   size_t ncontacts = cs.particle_contacts + cs.wall_contacts;
   m.unbalanced_ratio = (ncontacts > 0 && cs.sum_force > 0)
                            ? (unbalanced / double(p.size())) / (cs.sum_force / double(ncontacts))

@@ -24,6 +24,7 @@ struct Measures {
   double coordination = 0;
   double kinetic_energy = 0, strain_energy = 0;
   double unbalanced_ratio = 0;
+  size_t bonds_intact = 0, bonds_broken = 0;
 };
 
 // Stress a wall carries, compression positive: −F·inward / (supported length · thickness).

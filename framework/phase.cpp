@@ -43,6 +43,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
   if (phase.local_damping) scene.local_damping = *phase.local_damping;
 
   sim.begin_phase();
+  for (auto& mod : phase.modifiers) mod->apply(sim);
   for (Controller* c : controllers) c->begin(scene);
   const StrainReference ref = StrainReference::of(scene);
   const uint64_t start_step = scene.step;

@@ -9,6 +9,7 @@
 
 #include "framework/config.hpp"
 #include "framework/controller.hpp"
+#include "framework/modifier.hpp"
 #include "framework/progress.hpp"
 #include "framework/recorder.hpp"
 #include "framework/simulation.hpp"
@@ -31,6 +32,7 @@ struct StopRule {
 
 struct Phase {
   std::string name;
+  std::vector<std::unique_ptr<Modifier>> modifiers;  // applied once, when the phase starts
   std::vector<std::unique_ptr<Controller>> controllers;
   StopRule stop;
   std::optional<double> local_damping;  // overrides the run's setting for this phase

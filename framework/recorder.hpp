@@ -17,7 +17,7 @@ class Recorder {
   virtual uint64_t interval() const = 0;
   virtual void begin(const RunContext& ctx) = 0;
   virtual void record(const Simulation& sim, const std::string& phase, const Measures& m) = 0;
-  virtual void finish() = 0;
+  virtual void finish(const Simulation& sim) = 0;
 };
 
 }  // namespace rockdem

@@ -9,6 +9,7 @@ const Catalog& Catalog::get() {
     register_packers(c);
     register_controllers(c);
     register_recorders(c);
+    register_modifiers(c);
     return c;
   }();
   return catalog;

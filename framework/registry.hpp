@@ -11,6 +11,7 @@
 #include "framework/contact_model.hpp"
 #include "framework/controller.hpp"
 #include "framework/material.hpp"
+#include "framework/modifier.hpp"
 #include "framework/progress.hpp"
 #include "framework/recorder.hpp"
 #include "framework/simulation.hpp"
@@ -63,12 +64,14 @@ using ContactLawFactory =
     std::function<std::unique_ptr<ContactModel>(const Params& pp, const Params& pw, const BuildContext&)>;
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const Params&, const BuildContext&)>;
 using RecorderFactory = std::function<std::unique_ptr<Recorder>(const Params&, const BuildContext&)>;
+using ModifierFactory = std::function<std::unique_ptr<Modifier>(const Params&, const BuildContext&)>;
 
 struct Catalog {
   Registry<PackerFactory> packers;
   Registry<ContactLawFactory> contact_laws;
   Registry<ControllerFactory> controllers;
   Registry<RecorderFactory> recorders;
+  Registry<ModifierFactory> modifiers;
   static const Catalog& get();
 };
 
@@ -77,5 +80,6 @@ void register_contact_laws(Catalog& c);
 void register_packers(Catalog& c);
 void register_controllers(Catalog& c);
 void register_recorders(Catalog& c);
+void register_modifiers(Catalog& c);
 
 }  // namespace rockdem

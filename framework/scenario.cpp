@@ -25,7 +25,7 @@ ParamTable scenario_table() {
   t.block("integration", "time step and damping").optional();
   t.block("neighbor", "contact detection").optional();
   t.block("specimen", "how the specimen is made: packer and its parameters");
-  t.block_list("recorders", "what is recorded (default: a series every 200 steps)").optional();
+  t.block_list("recorders", "what is recorded (default: a series every 200 steps, and events with a bond law)").optional();
   t.block_list("phases", "the sequence of phases");
   return t;
 }
@@ -54,6 +54,7 @@ ParamTable neighbor_table() {
 ParamTable phase_table() {
   ParamTable t;
   t.string("name", "phase name (appears in series.csv and the log)");
+  t.block_list("modifiers", "changes made once when the phase starts (e.g. bond_installer)").optional();
   t.block_list("controllers", "boundary controllers active in this phase").optional();
   t.block("stop", "stop condition (first met ends the phase)");
   t.number("local_damping", units::none, "local damping for this phase").optional().min(0).below(1);
@@ -155,6 +156,11 @@ Scenario Scenario::build(ConfigNode root) {
     YAML::Node series;
     series["kind"] = "series";
     def.push_back(series);
+    if (sim->contacts->has_bonds()) {
+      YAML::Node events;
+      events["kind"] = "events";
+      def.push_back(events);
+    }
     root.yaml()["recorders"] = def;
     rec_node = root.child("recorders");
   }
@@ -176,6 +182,15 @@ Scenario Scenario::build(ConfigNode root) {
     if (pp_phase.has("local_damping")) ph.local_damping = pp_phase.num("local_damping");
     if (pp_phase.has("save_specimen")) ph.save_specimen = pp_phase.str("save_specimen");
     ph.zero_velocities = pp_phase.flag("zero_velocities");
+    ConfigNode ms = pn.child("modifiers");
+    for (size_t c = 0; c < (ms.defined() ? ms.size() : 0); ++c) {
+      ConfigNode mn = ms.at(c);
+      const auto& e = select(cat.modifiers, mn, "kind", "modifier");
+      if (e.name == "bond_installer" && !sim->contacts->has_bonds())
+        mn.child("kind").fail("contact law '" + sim->contacts->law_name() + "' has no bonds, expected a bond law (" +
+                              "jiang_bond, parallel_bond, contact_bond)");
+      ph.modifiers.push_back(e.make(e.table.read(mn, {"kind"}), sc.ctx_));
+    }
     ConfigNode cs = pn.child("controllers");
     for (size_t c = 0; c < (cs.defined() ? cs.size() : 0); ++c) {
       ConfigNode cn = cs.at(c);
@@ -222,7 +237,7 @@ RunResult Scenario::run(const RunOptions& opt) {
   sim.scene.thickness = ctx_.thickness;
   for (auto& r : recorders_) r->begin(rc);
   auto finish_outputs = [&] {
-    for (auto& r : recorders_) r->finish();
+    for (auto& r : recorders_) r->finish(sim);
     if (!rc.run_dir.empty()) save_state(rc.run_dir + "/run.h5", sim);
   };
   try {

@@ -44,6 +44,13 @@ void Simulation::rebuild() {
   max_disp2_ = 0;
 }
 
+void Simulation::rebuild_with_skin(double skin) {
+  neighbors.build(scene.particles, scene.walls, std::max(skin, skin_));
+  contacts->sync(neighbors);
+  force_rebuild_ = true;  // back to the normal skin at the next step
+  max_disp2_ = 0;
+}
+
 void Simulation::detect() {
   if (force_rebuild_ || neighbors.due(std::sqrt(max_disp2_), neighbors.wall_displacement(scene.walls), skin_))
     rebuild();
@@ -71,6 +78,14 @@ void Simulation::step(const std::vector<Controller*>& controllers) {
   std::fill(p.force.begin(), p.force.end(), Vec2::Zero());
   if (rotation) std::fill(p.torque.begin(), p.torque.end(), 0.0);
   contacts->compute(scene, threads);
+  if (auto& ev = contacts->pending_events(); !ev.empty()) {
+    for (BondEvent& e : ev) {
+      e.step = scene.step + 1;
+      e.time = scene.time;
+    }
+    events.insert(events.end(), ev.begin(), ev.end());
+    ev.clear();
+  }
   auto t2 = clock::now();
   stage_times_[1].seconds += std::chrono::duration<double>(t2 - t1).count();
 

@@ -50,6 +50,10 @@ class Simulation {
 
   // The detect stage: rebuilds the candidate lists when a body may have closed the skin.
   void detect();
+  // A rebuild now, with at least this skin (a bond installer that bonds across gaps wider than the skin).
+  void rebuild_with_skin(double skin);
+  // Every bond break of the run, stamped with the step it happened in.
+  std::vector<BondEvent> events;
   void invalidate_neighbors() { force_rebuild_ = true; }
   double skin() const { return skin_; }
   double min_radius() const { return min_radius_; }

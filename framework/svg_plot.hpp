@@ -12,6 +12,7 @@ namespace rockdem::svg {
 struct Line {
   std::string name;
   std::vector<double> x, y;
+  bool markers = false;  // points as circles (break points, envelope points) instead of a polyline
 };
 
 struct Chart {
@@ -76,7 +77,14 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
     std::string pts;
     for (size_t q = 0; q < l.x.size(); ++q)
       if (std::isfinite(l.x[q]) && std::isfinite(l.y[q])) pts += num(px(l.x[q])) + "," + num(py(l.y[q])) + " ";
-    s += "<polyline fill='none' stroke='" + std::string(detail::color(k)) + "' stroke-width='1.5' points='" + pts + "'/>\n";
+    if (l.markers) {
+      for (size_t q = 0; q < l.x.size(); ++q)
+        if (std::isfinite(l.x[q]) && std::isfinite(l.y[q]))
+          s += "<circle cx='" + num(px(l.x[q])) + "' cy='" + num(py(l.y[q])) + "' r='4' fill='none' stroke='" +
+               detail::color(k) + "' stroke-width='2'/>\n";
+    } else {
+      s += "<polyline fill='none' stroke='" + std::string(detail::color(k)) + "' stroke-width='1.5' points='" + pts + "'/>\n";
+    }
     s += "<text x='" + num(R - 10) + "' y='" + num(T + 16 + 14 * double(k)) + "' text-anchor='end' font-size='11' fill='" +
          detail::color(k) + "'>" + l.name + "</text>\n";
   }

@@ -24,7 +24,8 @@ class Series final : public Recorder {
                "width[m]", "height[m]", "stress_left[Pa]", "stress_right[Pa]", "stress_bottom[Pa]",
                "stress_top[Pa]", "axial_stress[Pa]", "lateral_stress[Pa]", "deviatoric_stress[Pa]",
                "sxx_contacts[Pa]", "syy_contacts[Pa]", "sxy_contacts[Pa]", "contacts[-]", "wall_contacts[-]",
-               "coordination[-]", "kinetic_energy[J]", "strain_energy[J]", "unbalanced_ratio[-]"});
+               "coordination[-]", "kinetic_energy[J]", "strain_energy[J]", "unbalanced_ratio[-]", "bonds_intact[-]",
+               "bonds_broken[-]"});
     csv_.row() << std::setprecision(10);
   }
 
@@ -36,7 +37,8 @@ class Series final : public Recorder {
       << m.stress_left << ',' << m.stress_right << ',' << m.stress_bottom << ',' << m.stress_top << ','
       << m.axial_stress << ',' << m.lateral_stress << ',' << m.deviator << ',' << m.sxx << ',' << m.syy << ','
       << m.sxy << ',' << m.contacts << ',' << m.wall_contacts << ',' << m.coordination << ','
-      << m.kinetic_energy << ',' << m.strain_energy << ',' << m.unbalanced_ratio << '\n';
+      << m.kinetic_energy << ',' << m.strain_energy << ',' << m.unbalanced_ratio << ',' << m.bonds_intact << ','
+      << m.bonds_broken << '\n';
     if (plot_ && m.box) {
       if (curves_.empty() || curves_.back().phase != phase) curves_.push_back({phase, {}, {}, {}, {}});
       Curve& c = curves_.back();
@@ -47,7 +49,7 @@ class Series final : public Recorder {
     }
   }
 
-  void finish() override {
+  void finish(const Simulation&) override {
     csv_.finish();
     if (plot_ && !run_dir_.empty() && !curves_.empty()) write_plot();
   }
@@ -86,7 +88,7 @@ class Series final : public Recorder {
 
 }  // namespace
 
-void register_recorders(Catalog& c) {
+void register_series(Catalog& c) {
   ParamTable t;
   t.integer("every", "steps between rows").def(int64_t(200)).min(1);
   t.string("file", "file name in the run folder").def("series.csv");

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/contact_test.hpp"
 #include "framework/errors.hpp"
 #include "framework/scenario.hpp"
 
@@ -17,7 +18,8 @@ const char* usage =
     "usage:\n"
     "  rockdem run SCENARIO [--out DIR] [--set key.path=value]... [--threads N] [--quiet]\n"
     "  rockdem check SCENARIO [--set key.path=value]...\n"
-    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder\n"
+    "  rockdem contact TEST [--out DIR] [--set key.path=value]...   two-particle contact test\n"
+    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, contact_test\n"
     "  rockdem bench [SCENARIO] [--json] [--set key.path=value]... [--threads N]\n";
 
 struct Args {
@@ -93,6 +95,8 @@ int cmd_list(const std::string& kind) {
   list("contact_law", c.contact_laws, "name");
   list("controller", c.controllers, "kind");
   list("recorder", c.recorders, "kind");
+  list("modifier", c.modifiers, "kind");
+  if (want("contact_test")) print_table("contact_test", "the two-particle contact test (rockdem contact)", contact_test_table());
   if (!any) bad_usage("unknown kind '" + kind + "'");
   return 0;
 }
@@ -128,6 +132,25 @@ int cmd_bench(const Args& a) {
   return 0;
 }
 
+int cmd_contact(const Args& a) {
+  if (a.scenario.empty()) bad_usage("contact needs a contact-test file");
+  ContactTest ct = ContactTest::build(ConfigTree::load_file(a.scenario, a.sets));
+  std::string dir = a.out.empty() ? "runs/" + ct.name() : a.out;
+  if (a.out.empty())
+    for (int k = 2; std::filesystem::exists(dir); ++k) dir = "runs/" + ct.name() + "-" + std::to_string(k);
+  auto runs = ct.run();
+  ct.write(dir, runs);
+  for (const auto& r : runs) {
+    if (r.broke)
+      std::printf("%s: broke in %s at step %llu (Fn %.6g N, Fs %.6g N, M %.6g N*m)\n", r.label.c_str(),
+                  break_mode_name(r.event.mode), (unsigned long long)r.event.step, r.event.fn, r.event.fs, r.event.moment);
+    else
+      std::printf("%s: no break\n", r.label.c_str());
+  }
+  std::printf("results: %s (contact.csv, contact.svg, events.csv, summary.json)\n", dir.c_str());
+  return 0;
+}
+
 int cmd_run(const Args& a) {
   if (a.scenario.empty()) bad_usage("run needs a scenario file");
   Scenario sc = Scenario::build(ConfigTree::load_file(a.scenario, a.sets));
@@ -160,6 +183,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (a.command == "list") return cmd_list(a.scenario);
+    if (a.command == "contact") return cmd_contact(a);
     if (a.command == "bench") return cmd_bench(a);
     if (a.command == "--help" || a.command == "-h" || a.command == "help") {
       std::printf("%s", usage);

@@ -1,0 +1,64 @@
+// `bond_installer`: bonds every pair closer than a gap tolerance (touching and overlapping pairs always),
+// optionally only inside a rectangle, when its phase starts. Bonds start stress-free; per-bond strength
+// scatter is drawn here, in contact order, from the run's seed.
+#include <sstream>
+
+#include "framework/errors.hpp"
+#include "framework/registry.hpp"
+
+namespace rockdem {
+
+namespace {
+
+class BondInstaller final : public Modifier {
+ public:
+  BondInstaller(BondSelection sel, uint64_t seed) : sel_(sel), seed_(seed) {}
+
+  void apply(Simulation& sim) override {
+    // Pairs up to the gap must be candidates; a wider skin for this one rebuild makes sure they are.
+    if (sel_.gap > 0) sim.rebuild_with_skin(1.01 * sel_.gap);
+    Random rng(seed_);
+    size_t made = sim.contacts->install_bonds(sim.scene, sel_, rng);
+    std::ostringstream os;
+    os << "bond_installer: " << made << " bonds (gap below " << sel_.gap << " m)";
+    sim.log.line(os.str());
+  }
+  std::string describe() const override { return "bond installer"; }
+
+ private:
+  BondSelection sel_;
+  uint64_t seed_;
+};
+
+}  // namespace
+
+void register_bond_installer(Catalog& c) {
+  ParamTable t;
+  t.number("gap", units::length, "bond pairs whose gap is below this (0: touching or overlapping pairs)").def(0.0).min(0);
+  t.number("x_min", units::length, "region: bond only pairs with both centres inside").optional();
+  t.number("x_max", units::length, "region right edge").optional();
+  t.number("y_min", units::length, "region bottom edge").optional();
+  t.number("y_max", units::length, "region top edge").optional();
+  c.modifiers.add({"bond_installer", "bonds pairs within a gap tolerance, optionally inside a region", t,
+                   [](const Params& p, const BuildContext& ctx) -> std::unique_ptr<Modifier> {
+                     BondSelection sel;
+                     sel.gap = p.num("gap");
+                     // A tiny tolerance keeps exactly touching pairs (gap = 0 up to rounding) bonded.
+                     if (sel.gap == 0) sel.gap = 1e-12;
+                     const char* keys[4] = {"x_min", "x_max", "y_min", "y_max"};
+                     int given = 0;
+                     for (const char* k : keys) given += p.has(k);
+                     if (given != 0 && given != 4) p.block().fail("a region needs all of x_min, x_max, y_min, y_max");
+                     if (given == 4) {
+                       sel.region = true;
+                       sel.lo = Vec2(p.num("x_min"), p.num("y_min"));
+                       sel.hi = Vec2(p.num("x_max"), p.num("y_max"));
+                     }
+                     // Its own stream of the run's seed, so adding scatter does not change other draws.
+                     return std::make_unique<BondInstaller>(sel, ctx.seed * 1000003ull + 17);
+                   }});
+}
+
+void register_modifiers(Catalog& c) { register_bond_installer(c); }
+
+}  // namespace rockdem

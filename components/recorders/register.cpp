@@ -1,0 +1,13 @@
+#include "framework/registry.hpp"
+
+namespace rockdem {
+
+void register_series(Catalog& c);
+void register_events(Catalog& c);
+
+void register_recorders(Catalog& c) {
+  register_series(c);
+  register_events(c);
+}
+
+}  // namespace rockdem
