@@ -128,8 +128,10 @@ struct LinearLaw {
     return {fn, fs, m};
   }
 
+  // Of the last force evaluation (the stored forces), like every law's, so energies are taken at one time.
   static double strain_energy(const State& s, const ContactKinematics& k, const Params& p) {
-    double e = 0.5 * p.kn * k.overlap * k.overlap;
+    const double fn_elastic = p.dashpots ? p.kn * k.overlap : s.fn;
+    double e = 0.5 * fn_elastic * fn_elastic / p.kn;
     if (p.ks > 0) e += 0.5 * s.fs * s.fs / p.ks;
     if constexpr (Rolling::has_moment) {
       double kr = Rolling::stiffness(p.kn, p.ks, k, p.rolling);

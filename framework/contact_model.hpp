@@ -76,6 +76,8 @@ class ContactModel {
   virtual BondCounts bond_counts() const = 0;
   // Breaks since the last call, in contact order (the simulation stamps and collects them).
   std::vector<BondEvent>& pending_events() { return events_; }
+  // Candidate particle pairs evaluated so far, summed over steps (for cost per contact-step).
+  uint64_t pair_steps() const { return pair_steps_; }
 
   // One particle–particle contact, by its index in the sorted pair list (for the two-particle contact test).
   virtual size_t pair_count() const = 0;
@@ -85,6 +87,7 @@ class ContactModel {
 
  protected:
   std::vector<BondEvent> events_;
+  uint64_t pair_steps_ = 0;
 };
 
 namespace detail {
@@ -160,6 +163,7 @@ class ContactForces final : public ContactModel {
   }
 
   void compute(Scene& scene, int threads) override {
+    pair_steps_ += pairs_.size();
     if (threads > 1 && threads < 255 && pairs_.size() > 1024)
       particle_forces_parallel(scene.particles, scene.dt, threads);
     else

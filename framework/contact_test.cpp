@@ -86,14 +86,7 @@ class LegDriver final : public Controller {
 ContactTest ContactTest::build(ConfigNode root) {
   ContactTest ct;
   ct.root_ = root;
-  ParamTable top;
-  top.string("name", "test name (default: the file name)").optional();
-  top.string("description", "free text").optional();
-  top.integer("seed", "seed (strength scatter)").def(int64_t(1)).min(0);
-  top.number("thickness", units::length, "out-of-plane thickness").def(1.0).above(0);
-  top.string("rockdem_version", "informational").optional();
-  top.block("material", "particle material").optional();
-  top.block("contact_law", "the law under test: name and parameters");
+  ParamTable top = common_top_table();
   top.block("contact_test", "the two discs and the path");
   Params tp = top.read(root);
   ct.name_ = tp.has("name") ? tp.str("name") : std::filesystem::path(root.source().file).stem().string();
@@ -193,13 +186,13 @@ ContactRun ContactTest::run_one(const std::vector<ContactLeg>& legs, const std::
       // Loads on the held disc: shear force and moment are positive for a positive driven displacement.
       const bool present = sim.contacts->pair_count() > 0;
       const ContactForce f = present ? sim.contacts->pair_force(0) : ContactForce{};
-      run.samples.push_back({li, sim.scene.step, drv.un_force, drv.us_force, drv.th_force, f.fn, -f.fs, -f.moment,
+      run.samples.push_back({li, sim.scene.step, drv.un_force, drv.us_force, drv.th_force, f.fn, 0.0 - f.fs, 0.0 - f.moment,
                              present ? sim.contacts->pair_status(0) : int(unbonded)});
       if (!run.broke && !sim.events.empty()) {
         run.broke = true;
         run.event = sim.events.front();
-        run.event.fs = -run.event.fs;  // on the held disc, like the samples
-        run.event.moment = -run.event.moment;
+        run.event.fs = 0.0 - run.event.fs;  // on the held disc, like the samples (0.0 − x: no −0)
+        run.event.moment = 0.0 - run.event.moment;
         run.break_sample = run.samples.size() - 1;
         if (leg.until_break) break;
       }

@@ -4,11 +4,37 @@
 
 namespace rockdem {
 
+Extent specimen_extent(const Scene& s) {
+  const Particles& p = s.particles;
+  Extent e;
+  if (!s.box.has_sides() || !s.box.has_platens()) {
+    if (p.size() == 0) return e;
+    Vec2 lo = p.pos[0], hi = p.pos[0];
+    for (size_t i = 0; i < p.size(); ++i) {
+      lo = lo.cwiseMin(Vec2(p.pos[i].array() - p.radius[i]));
+      hi = hi.cwiseMax(Vec2(p.pos[i].array() + p.radius[i]));
+    }
+    e.width = hi.x() - lo.x();
+    e.height = hi.y() - lo.y();
+  }
+  if (s.box.has_sides()) e.width = s.box.width(s.walls);
+  if (s.box.has_platens()) e.height = s.box.height(s.walls);
+  return e;
+}
+
+double support_length(const Scene& s, int wall) {
+  const BoundaryBox& b = s.box;
+  if (wall == b.left || wall == b.right) return specimen_extent(s).height;
+  if (wall == b.top || wall == b.bottom) return specimen_extent(s).width;
+  return (s.walls[wall].b - s.walls[wall].a).norm();
+}
+
 StrainReference StrainReference::of(const Scene& s) {
   StrainReference r;
-  if (s.box.valid()) {
-    r.width = s.box.width(s.walls);
-    r.height = s.box.height(s.walls);
+  if (s.box.has_sides() || s.box.has_platens()) {
+    Extent e = specimen_extent(s);
+    r.width = e.width;
+    r.height = e.height;
     r.valid = true;
   }
   return r;
@@ -16,7 +42,7 @@ StrainReference StrainReference::of(const Scene& s) {
 
 double wall_stress(const Scene& s, int wall) {
   const Wall& w = s.walls[wall];
-  double length = s.box.valid() ? s.box.support_length(s.walls, wall) : (w.b - w.a).norm();
+  double length = support_length(s, wall);
   if (length <= 0) return 0;
   return -w.force.dot(w.inward) / (length * s.thickness);
 }
@@ -26,20 +52,25 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
   const Particles& p = s.particles;
   Measures m;
   double area = 0;
-  if (s.box.valid()) {
+  if (s.box.has_sides() || s.box.has_platens()) {
     m.box = true;
-    m.width = s.box.width(s.walls);
-    m.height = s.box.height(s.walls);
+    Extent e = specimen_extent(s);
+    m.width = e.width;
+    m.height = e.height;
     area = m.width * m.height;
     if (ref.valid) {
       m.axial_strain = (ref.height - m.height) / ref.height;
       m.lateral_strain = (ref.width - m.width) / ref.width;
       m.volumetric_strain = m.axial_strain + m.lateral_strain;
     }
-    m.stress_left = wall_stress(s, s.box.left);
-    m.stress_right = wall_stress(s, s.box.right);
-    m.stress_bottom = wall_stress(s, s.box.bottom);
-    m.stress_top = wall_stress(s, s.box.top);
+    if (s.box.has_sides()) {
+      m.stress_left = wall_stress(s, s.box.left);
+      m.stress_right = wall_stress(s, s.box.right);
+    }
+    if (s.box.has_platens()) {
+      m.stress_bottom = wall_stress(s, s.box.bottom);
+      m.stress_top = wall_stress(s, s.box.top);
+    }
     m.axial_stress = 0.5 * (m.stress_bottom + m.stress_top);
     m.lateral_stress = 0.5 * (m.stress_left + m.stress_right);
     m.deviator = m.axial_stress - m.lateral_stress;
@@ -71,7 +102,8 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
   if (sim.contacts->has_bonds()) {
     BondCounts b = sim.contacts->bond_counts();
     m.bonds_intact = b.intact;
-    m.bonds_broken = b.broken;
+    // Every break is an event; the contact store forgets broken bonds whose discs have separated.
+    m.bonds_broken = sim.events.size();
   }
   size_t ncontacts = cs.particle_contacts + cs.wall_contacts;
   m.unbalanced_ratio = (ncontacts > 0 && cs.sum_force > 0)

@@ -27,6 +27,16 @@ struct Measures {
   size_t bonds_intact = 0, bonds_broken = 0;
 };
 
+// Width and height of the specimen: between the walls where there are walls (side walls, platens),
+// otherwise the particles' extent (an unconfined specimen between platens has no side walls).
+struct Extent {
+  double width = 0, height = 0;
+};
+Extent specimen_extent(const Scene& s);
+
+// Length of specimen boundary a wall supports: the specimen's extent along it.
+double support_length(const Scene& s, int wall);
+
 // Stress a wall carries, compression positive: −F·inward / (supported length · thickness).
 double wall_stress(const Scene& s, int wall);
 

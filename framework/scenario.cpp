@@ -11,7 +11,7 @@
 
 namespace rockdem {
 
-ParamTable scenario_table() {
+ParamTable common_top_table() {
   ParamTable t;
   t.string("name", "scenario name (default: the file name)").optional();
   t.string("description", "free text").optional();
@@ -20,12 +20,17 @@ ParamTable scenario_table() {
   t.string("rockdem_version", "version that wrote a resolved configuration (informational)").optional();
   t.block("material", "particle material").optional();
   t.block("contact_law", "law of particle–particle contacts: name and its parameters");
+  return t;
+}
+
+ParamTable scenario_table() {
+  ParamTable t = common_top_table();
   t.block("wall_contact_law", "overrides of the law's parameters for particle–wall contacts").optional();
   t.block("packing_contact_law", "overrides of the law's parameters while the packer runs (e.g. friction: 0 packs densely)").optional();
   t.block("integration", "time step and damping").optional();
   t.block("neighbor", "contact detection").optional();
   t.block("specimen", "how the specimen is made: packer and its parameters");
-  t.block_list("recorders", "what is recorded (default: a series every 200 steps, and events with a bond law)").optional();
+  t.block_list("recorders", "what is recorded (default: a series every 200 steps; events are added for a bond law)").optional();
   t.block_list("phases", "the sequence of phases");
   return t;
 }
@@ -156,13 +161,20 @@ Scenario Scenario::build(ConfigNode root) {
     YAML::Node series;
     series["kind"] = "series";
     def.push_back(series);
-    if (sim->contacts->has_bonds()) {
-      YAML::Node events;
-      events["kind"] = "events";
-      def.push_back(events);
-    }
     root.yaml()["recorders"] = def;
     rec_node = root.child("recorders");
+  }
+  // A bond law always leaves its breaks in events.csv, whether or not the recorders list asks for it.
+  if (sim->contacts->has_bonds()) {
+    bool listed = false;
+    for (size_t k = 0; k < rec_node.size(); ++k)
+      listed = listed || (rec_node.at(k).is_map() && rec_node.at(k).has("kind") &&
+                          rec_node.at(k).child("kind").as_string() == "events");
+    if (!listed) {
+      YAML::Node events;
+      events["kind"] = "events";
+      rec_node.yaml().push_back(events);
+    }
   }
   for (size_t k = 0; k < rec_node.size(); ++k) {
     ConfigNode r = rec_node.at(k);
@@ -267,11 +279,12 @@ RunResult Scenario::run(const RunOptions& opt) {
         sim.log.line("phase " + ph.name + ": specimen saved to " + ph.save_specimen);
       }
     };
-    const uint64_t step0 = sim.scene.step;
+    const uint64_t step0 = sim.scene.step, pairs0 = sim.contacts->pair_steps();
     auto t0 = std::chrono::steady_clock::now();
     for (Phase& ph : phases_) result.phases.push_back(run_phase(sim, ph, hooks));
     result.phase_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.phase_steps = sim.scene.step - step0;
+    result.pair_steps = sim.contacts->pair_steps() - pairs0;
   } catch (const SimulationError& e) {
     sim.log.line("error: " + std::string(e.what()));
     finish_outputs();

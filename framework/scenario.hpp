@@ -24,6 +24,7 @@ struct RunResult {
   size_t particles = 0, contacts = 0;
   std::vector<PhaseOutcome> phases;
   std::array<StageTime, 4> stages{};
+  uint64_t pair_steps = 0;  // candidate pairs evaluated during the phases, summed over steps
   Measures final;  // measurements of the final state (for comparing a benchmark's physics with a peer's)
 };
 
@@ -48,6 +49,8 @@ class Scenario {
 };
 
 // The tables of the scenario's own blocks, for validation and for `rockdem list`.
+// Keys every scenario file has, YAML run or contact test alike.
+ParamTable common_top_table();
 ParamTable scenario_table();
 ParamTable material_table();
 ParamTable integration_table();

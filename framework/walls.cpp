@@ -14,12 +14,6 @@ BoundaryBox BoundaryBox::find(const std::vector<Wall>& walls) {
   return b;
 }
 
-double BoundaryBox::support_length(const std::vector<Wall>& w, int wall) const {
-  if (wall == left || wall == right) return height(w);
-  if (wall == top || wall == bottom) return width(w);
-  return (w[wall].b - w[wall].a).norm();
-}
-
 std::vector<Wall> make_box(double x0, double x1, double y0, double y1, double overhang) {
   std::vector<Wall> walls(4);
   walls[0].name = "left";

@@ -21,12 +21,12 @@ struct Wall {
 // The four walls of a rectangular specimen, found by name; `valid` when all four exist.
 struct BoundaryBox {
   int left = -1, right = -1, bottom = -1, top = -1;
-  bool valid() const { return left >= 0 && right >= 0 && bottom >= 0 && top >= 0; }
+  bool valid() const { return has_sides() && has_platens(); }
+  bool has_sides() const { return left >= 0 && right >= 0; }
+  bool has_platens() const { return bottom >= 0 && top >= 0; }
   static BoundaryBox find(const std::vector<Wall>& walls);
   double width(const std::vector<Wall>& w) const { return w[right].a.x() - w[left].a.x(); }
   double height(const std::vector<Wall>& w) const { return w[top].a.y() - w[bottom].a.y(); }
-  // Length of specimen boundary a wall supports: the distance between the two walls across it.
-  double support_length(const std::vector<Wall>& w, int wall) const;
 };
 
 // A box of four walls around [x0,x1]×[y0,y1]. Each segment overhangs by `overhang` so the corners stay closed

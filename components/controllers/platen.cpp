@@ -4,6 +4,7 @@
 
 #include "components/controllers/wall_selection.hpp"
 #include "framework/errors.hpp"
+#include "framework/measure.hpp"
 #include "framework/registry.hpp"
 
 namespace rockdem {
@@ -21,9 +22,9 @@ class Platen final : public Controller {
     if (rate_) {
       // Extent across the first wall: the distance its stress is measured over the other way.
       const Wall& w = scene.walls[walls_[0]];
-      double extent = 0;
-      if (scene.box.valid()) extent = std::abs(w.inward.x()) > 0.5 ? scene.box.width(scene.walls) : scene.box.height(scene.walls);
-      if (extent <= 0) throw ConfigError(where_ + ": strain_rate needs a box of four walls to measure the specimen");
+      const Extent e = specimen_extent(scene);
+      const double extent = std::abs(w.inward.x()) > 0.5 ? e.width : e.height;
+      if (extent <= 0) throw ConfigError(where_ + ": strain_rate needs a specimen to measure");
       speed_ = *rate_ * extent / double(walls_.size());
     }
     for (int w : walls_) scene.walls[w].velocity = speed_ * scene.walls[w].inward;

@@ -27,7 +27,7 @@ class ServoWall final : public Controller {
     for (int w : walls_) {
       Wall& wall = scene.walls[w];
       const double sigma = wall_stress(scene, w);
-      const double length = scene.box.valid() ? scene.box.support_length(scene.walls, w) : (wall.b - wall.a).norm();
+      const double length = support_length(scene, w);
       double v = vmax;
       if (wall.normal_stiffness > 0)
         v = gain_ * length * scene.thickness * (target_ - sigma) / (wall.normal_stiffness * scene.dt);

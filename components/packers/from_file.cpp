@@ -26,7 +26,7 @@ class FromFile final : public Packer {
     Particles& p = sim.scene.particles;
     for (const Disc& d : discs_) p.add(Vec2(d.x, d.y), d.r);
     assign_masses(p, ctx.material, ctx.thickness);
-    if (walls_ == "box") {
+    if (walls_ != "none") {
       double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
       for (const Disc& d : discs_) {
         lo[0] = std::min(lo[0], d.x - d.r);
@@ -37,11 +37,13 @@ class FromFile final : public Packer {
       double x0 = box_[0].value_or(lo[0]), x1 = box_[1].value_or(hi[0]);
       double y0 = box_[2].value_or(lo[1]), y1 = box_[3].value_or(hi[1]);
       sim.scene.walls = make_box(x0, x1, y0, y1, 0.2 * std::max(x1 - x0, y1 - y0));
+      if (walls_ == "platens") sim.scene.walls.erase(sim.scene.walls.begin(), sim.scene.walls.begin() + 2);
     }
   }
   std::string describe() const override { return std::to_string(discs_.size()) + " discs from file"; }
   std::vector<std::string> wall_names() const override {
-    if (walls_ != "box") return {};
+    if (walls_ == "none") return {};
+    if (walls_ == "platens") return {"bottom", "top"};
     return {"left", "right", "bottom", "top"};
   }
 
@@ -119,7 +121,7 @@ void register_from_file(Catalog& c) {
   t.string("file", "text or CSV file, one particle per line (relative to the scenario's folder)");
   t.string_list("columns", "column names; x, y and r are used, others ignored (a CSV header overrides)").def_list({"x", "y", "r"});
   t.number("length_unit", units::length, "length of one unit in the file").def(1.0).above(0);
-  t.choice("walls", {"box", "none"}, "box: four walls around the particles (or the bounds given)").def("box");
+  t.choice("walls", {"box", "platens", "none"}, "box: four walls around the particles (or the bounds given); platens: bottom and top only").def("box");
   t.number("x_min", units::length, "left wall position (default: particle extent)").optional();
   t.number("x_max", units::length, "right wall position").optional();
   t.number("y_min", units::length, "bottom wall position").optional();

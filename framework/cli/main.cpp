@@ -111,23 +111,28 @@ int cmd_bench(const Args& a) {
   opt.threads = a.threads;
   RunResult r = sc.run(opt);
   const double us = r.phase_seconds * 1e6 / (double(r.particles) * double(r.phase_steps));
+  // Per contact-step: the forces stage alone, per candidate pair evaluated (touching or within the skin).
+  const double ns_contact = r.stages[1].seconds * 1e9 / double(std::max<uint64_t>(r.pair_steps, 1));
   if (a.json) {
     std::printf("{\"scenario\": \"%s\", \"particles\": %zu, \"contacts\": %zu, \"steps\": %llu, "
-                "\"wall_seconds\": %.6f, \"us_per_particle_step\": %.6f, \"threads\": %d",
+                "\"wall_seconds\": %.6f, \"us_per_particle_step\": %.6f, \"ns_per_contact_step\": %.3f, \"threads\": %d",
                 sc.name().c_str(), r.particles, r.contacts, (unsigned long long)r.phase_steps, r.phase_seconds, us,
-                a.threads);
+                ns_contact, a.threads);
     for (const auto& st : r.stages) std::printf(", \"seconds_%s\": %.6f", st.name, st.seconds);
-    std::printf(", \"kinetic_energy\": %.9g, \"coordination\": %.6f}\n", r.final.kinetic_energy, r.final.coordination);
+    std::printf(", \"kinetic_energy\": %.9g, \"coordination\": %.6f, \"bonds_intact\": %zu, \"bonds_broken\": %zu}\n",
+                r.final.kinetic_energy, r.final.coordination, r.final.bonds_intact, r.final.bonds_broken);
   } else {
     std::printf("scenario            %s\nparticles           %zu\ncontacts            %zu\nsteps               %llu\n"
-                "wall seconds        %.3f\nus per particle-step %.4f\nthreads             %d\n",
+                "wall seconds        %.3f\nus per particle-step %.4f\nns per contact-step %.2f (forces stage, per candidate pair)\nthreads             %d\n",
                 sc.name().c_str(), r.particles, r.contacts, (unsigned long long)r.phase_steps, r.phase_seconds, us,
-                a.threads);
+                ns_contact, a.threads);
     for (const auto& st : r.stages)
       std::printf("  stage %-12s %.3f s (%.1f %%)\n", st.name, st.seconds, 100 * st.seconds / r.phase_seconds);
     // The physics of the final state, so a speed figure can be checked against the peer's result.
     std::printf("kinetic energy      %.6g J\ncoordination        %.4f (particle and wall contacts per particle)\n",
                 r.final.kinetic_energy, r.final.coordination);
+    if (r.final.bonds_intact + r.final.bonds_broken > 0)
+      std::printf("bonds               %zu intact, %zu broken\n", r.final.bonds_intact, r.final.bonds_broken);
   }
   return 0;
 }

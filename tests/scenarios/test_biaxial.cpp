@@ -148,3 +148,33 @@ TEST_CASE("determinism: 1 and 2 threads give bit-identical states", "[e2e][threa
   CHECK(std::memcmp(positions[0].data(), positions[1].data(), positions[0].size() * sizeof(Vec2)) == 0);
   CHECK(series[0] == series[1]);
 }
+
+TEST_CASE("restart: bonds partly broken, saved, loaded and continued — identical to the uninterrupted run", "[e2e][restart][bonds][slow]") {
+  // The bonded benchmark scene: the first phase bonds and loads until some bonds have broken, then saves.
+  const std::string bench = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/bench/bonded_10k.yaml";
+  const std::string more = "{name: more, controllers: [{kind: platen, walls: top, velocity: 0.5}], stop: {steps: 600}}";
+  std::string full = test::temp_dir("bonded_full");
+  auto r1 = test::run_cli("run " + bench + " --quiet --out " + full + " --set recorders.0.every=100 --set 'phases=[" +
+                          "{name: load, modifiers: [{kind: bond_installer, gap: 0.001}], controllers: [{kind: platen, " +
+                          "walls: top, velocity: 0.5}], stop: {steps: 3000}, save_specimen: specimen.h5}, " + more + "]'");
+  INFO(r1.output);
+  REQUIRE(r1.status == 0);
+  std::string resumed = test::temp_dir("bonded_resumed");
+  auto r2 = test::run_cli("run " + bench + " --quiet --out " + resumed + " --set recorders.0.every=100" +
+                          " --set 'specimen={packer: load, file: " + full + "/specimen.h5, reset_clock: false}'" +
+                          " --set 'phases=[" + more + "]'");
+  INFO(r2.output);
+  REQUIRE(r2.status == 0);
+  test::Series a = test::read_series(full + "/series.csv"), b = test::read_series(resumed + "/series.csv");
+  std::vector<std::vector<std::string>> a_more;
+  for (auto& row : a.rows)
+    if (row[0] == "more") a_more.push_back(row);
+  REQUIRE(a_more.size() == b.rows.size());
+  for (size_t k = 0; k < b.rows.size(); ++k) REQUIRE(a_more[k] == b.rows[k]);
+  // Some bonds had broken before the save, and more broke after it: the restart carried bond state.
+  const double broken_at_save = a_more.front()[size_t(a.col("bonds_broken[-]"))] == "0" ? 0 : 1;
+  CHECK(broken_at_save == 1);
+  CHECK(a.num(a.rows.size() - 1, "bonds_broken[-]") > b.num(0, "bonds_broken[-]"));
+  // The event streams agree: the loaded run continued the saved list.
+  CHECK(test::read_text(full + "/events.csv") == test::read_text(resumed + "/events.csv"));
+}
