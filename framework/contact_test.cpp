@@ -21,14 +21,12 @@ ParamTable contact_test_table() {
   t.boolean("bond", "bond the pair before the path starts (bond laws)").def(true);
   t.number("timestep", units::time, "time step (default: automatic); the path is kinematic, so it only scales rates").optional().above(0);
   t.number("force_tolerance", units::none, "a normal-force target is reached within this fraction").def(1e-6).above(0);
-  t.block_list("path", "legs: {normal|shear|rotation: increment, steps: N} or {normal_force: F, ...}, until_break: true");
+  t.block_list("path", "the legs, in order (table contact_test.path)");
   t.block("family", "repeat the path for several normal forces: {normal_force: [F1, F2, ...]}").optional();
   return t;
 }
 
-namespace {
-
-ParamTable leg_table() {
+ParamTable contact_leg_table() {
   ParamTable t;
   t.number("normal", units::length, "normal displacement over the leg, opening positive").def(0.0);
   t.number("shear", units::length, "shear displacement of the driven disc over the leg").def(0.0);
@@ -38,6 +36,8 @@ ParamTable leg_table() {
   t.boolean("until_break", "end the leg when the bond breaks").def(false);
   return t;
 }
+
+namespace {
 
 // Drives the second disc: each step sets the velocities that apply the next increment of the current leg.
 class LegDriver final : public Controller {
@@ -120,7 +120,7 @@ ContactTest ContactTest::build(ConfigNode root) {
   if (path.size() == 0) path.fail("the path needs at least one leg");
   for (size_t k = 0; k < path.size(); ++k) {
     ConfigNode ln = path.at(k);
-    Params lp = leg_table().read(ln);
+    Params lp = contact_leg_table().read(ln);
     ContactLeg leg;
     leg.normal = lp.num("normal");
     leg.shear = lp.num("shear");

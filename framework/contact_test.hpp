@@ -55,5 +55,6 @@ class ContactTest {
 };
 
 ParamTable contact_test_table();
+ParamTable contact_leg_table();
 
 }  // namespace rockdem

@@ -96,7 +96,10 @@ int cmd_list(const std::string& kind) {
   list("controller", c.controllers, "kind");
   list("recorder", c.recorders, "kind");
   list("modifier", c.modifiers, "kind");
-  if (want("contact_test")) print_table("contact_test", "the two-particle contact test (rockdem contact)", contact_test_table());
+  if (want("contact_test")) {
+    print_table("contact_test", "the two-particle contact test (rockdem contact)", contact_test_table());
+    print_table("contact_test.path", "one leg of the path: displacement increments over `steps`, or a normal force reached and then held", contact_leg_table());
+  }
   if (!any) bad_usage("unknown kind '" + kind + "'");
   return 0;
 }

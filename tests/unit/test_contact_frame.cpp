@@ -1,0 +1,93 @@
+// Sign conventions and the rotating contact frame, in one place: a bonded pair is sheared, then turned
+// rigidly through 90°. Shear force and moment are kept as scalars in the contact frame, so they must come
+// out unchanged while the force vectors on the particles turn with the pair.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "support.hpp"
+
+using namespace rockdem;
+
+namespace {
+
+// Imposes velocities that carry both discs from their positions to the next ones of a prescribed motion.
+class Motion final : public Controller {
+ public:
+  std::function<void(Scene&)> set;
+  void begin(Scene&) override {}
+  void end(Scene&) override {}
+  void apply(Scene& s) override { set(s); }
+  std::string describe() const override { return "test motion"; }
+};
+
+}  // namespace
+
+TEST_CASE("contact frame: shear force and moment turn with a rigidly rotating pair; signs", "[frame]") {
+  Simulation sim;
+  sim.contacts = test::make_law("jiang_bond", "{kn: 1.0e7, ks: 4.0e6, tensile_strength: 1e12 Pa, compressive_strength: 1e13 Pa, shear_strength: 1e12 Pa}", 0.01);
+  sim.scene.thickness = 0.01;
+  Particles& p = sim.scene.particles;
+  const double r = 1e-3;
+  p.add(Vec2(0, 0), r);
+  p.add(Vec2(2 * r, 0), r);
+  assign_masses(p, Material{2700, MassModel::disc}, 0.01);
+  p.fixed[0] = p.fixed[1] = fix_x | fix_y | fix_rotation;
+  sim.scene.local_damping = 0;
+  sim.fixed_dt = 1e-6;
+  sim.prepare();
+  sim.begin_phase();
+  BondSelection sel;
+  sel.gap = 1e-12;
+  Random rng(1);
+  REQUIRE(sim.contacts->install_bonds(sim.scene, sel, rng) == 1);
+
+  // Shear: disc j moves 1 µm along s = (0, 1) and the discs turn in opposite senses by 1e-3 rad in all (pure
+  // rolling, no slip), in 100 steps.
+  Motion m;
+  m.set = [&](Scene& s) {
+    s.particles.vel[1] = Vec2(0, 1e-8 / s.dt);
+    s.particles.omega[0] = -0.5e-5 / s.dt;
+    s.particles.omega[1] = 0.5e-5 / s.dt;
+  };
+  Motion still;
+  still.set = [](Scene& s) {
+    for (int q = 0; q < 2; ++q) s.particles.vel[q].setZero(), s.particles.omega[q] = 0;
+  };
+  for (int k = 0; k < 100; ++k) sim.step({&m});
+  sim.step({&still});  // the forces of a step see the motion of the step before: one more, at rest
+  sim.step({&still});
+  const ContactForce before = sim.contacts->pair_force(0);
+  const Vec2 force_j = p.force[1];
+  // Signs: j moved along +s, so the contact pushes it back along −s; j turned positive, the moment on j is
+  // negative; the torque on i from the shear force is −r_i·F_s.
+  CHECK(before.fs == Approx(-4.0e6 * 1e-6).epsilon(1e-6));  // to the second-order turn of the normal
+  CHECK(force_j.y() == Approx(before.fs).epsilon(1e-6));
+  CHECK(before.moment < 0);
+  CHECK(p.torque[0] == Approx(-r * before.fs - before.moment).epsilon(1e-9));
+
+  // Rigid rotation through 90° about the midpoint: positions follow exact rotations, both discs spin at Ω.
+  const int steps = 20000;
+  const double omega = (std::numbers::pi / 2) / (steps * sim.scene.dt);
+  m.set = [&](Scene& s) {
+    Vec2 c = 0.5 * (s.particles.pos[0] + s.particles.pos[1]);
+    const double a = omega * s.dt;
+    for (int q = 0; q < 2; ++q) {
+      Vec2 d = s.particles.pos[q] - c;
+      Vec2 next = c + Vec2(std::cos(a) * d.x() - std::sin(a) * d.y(), std::sin(a) * d.x() + std::cos(a) * d.y());
+      s.particles.vel[q] = (next - s.particles.pos[q]) / s.dt;
+      s.particles.omega[q] = omega;
+    }
+  };
+  for (int k = 0; k < steps; ++k) sim.step({&m});
+  sim.step({&still});  // forces at the final orientation
+  sim.step({&still});
+  const ContactForce after = sim.contacts->pair_force(0);
+  INFO("shear force " << before.fs << " -> " << after.fs << ", moment " << before.moment << " -> " << after.moment);
+  CHECK(after.fs == Approx(before.fs).epsilon(1e-3));
+  CHECK(after.moment == Approx(before.moment).epsilon(1e-9));
+  CHECK(after.fn == Approx(before.fn).margin(1e-3 * std::abs(before.fs)));
+  // The force on j turned with the pair: what pointed along −y now points along +x.
+  CHECK(p.force[1].x() == Approx(-force_j.y()).epsilon(1e-3));
+  CHECK(std::abs(p.force[1].y()) < 1e-3 * std::abs(force_j.y()));
+}
