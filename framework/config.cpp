@@ -284,6 +284,9 @@ ParamBuilder ParamTable::block(const std::string& n, const std::string& m) {
 ParamBuilder ParamTable::block_list(const std::string& n, const std::string& m) {
   return add({.name = n, .type = ParamType::block_list, .meaning = m});
 }
+ParamBuilder ParamTable::block_or_list(const std::string& n, const std::string& m) {
+  return add({.name = n, .type = ParamType::block_or_list, .meaning = m});
+}
 
 Params ParamTable::read(ConfigNode node, const std::vector<std::string>& selectors) const {
   if (!node.defined()) {
@@ -358,6 +361,9 @@ Params ParamTable::read(ConfigNode node, const std::vector<std::string>& selecto
         break;
       case ParamType::block_list:
         if (!v.is_sequence()) v.fail("expected a list");
+        break;
+      case ParamType::block_or_list:
+        if (!v.is_sequence() && !v.is_map()) v.fail("expected a map or a list of maps");
         break;
     }
   }

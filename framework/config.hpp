@@ -81,7 +81,7 @@ class ConfigTree {
 // ---------------------------------------------------------------------------------------------------------
 // Parameter tables
 
-enum class ParamType { number, integer, boolean, choice, string, string_list, block, block_list };
+enum class ParamType { number, integer, boolean, choice, string, string_list, block, block_list, block_or_list };
 
 struct ParamSpec {
   std::string name;
@@ -134,6 +134,7 @@ class ParamTable {
   ParamBuilder string_list(const std::string& name, const std::string& meaning);
   ParamBuilder block(const std::string& name, const std::string& meaning);       // nested map, parsed by its owner
   ParamBuilder block_list(const std::string& name, const std::string& meaning);  // list of maps
+  ParamBuilder block_or_list(const std::string& name, const std::string& meaning);
 
   // Validates `node` (a map) against the table: unknown keys, types, units, ranges. Missing keys with a default
   // are written into the node, so the tree becomes the resolved configuration. `selector` names a key the

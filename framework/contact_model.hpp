@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "contact_laws/law.hpp"
+#include "framework/config.hpp"
 #include "framework/neighbor.hpp"
 #include "framework/random.hpp"
 #include "framework/scene.hpp"
@@ -78,6 +79,9 @@ class ContactModel {
   std::vector<BondEvent>& pending_events() { return events_; }
   // Candidate particle pairs evaluated so far, summed over steps (for cost per contact-step).
   uint64_t pair_steps() const { return pair_steps_; }
+
+  // Parameters for the contacts with the named walls only (the law's parameter block, validated).
+  virtual void set_wall_params(const std::vector<std::string>& walls, const Params& block, double thickness) = 0;
 
   // One particle–particle contact, by its index in the sorted pair list (for the two-particle contact test).
   virtual size_t pair_count() const = 0;
@@ -154,7 +158,16 @@ class ContactForces final : public ContactModel {
   ContactForces(typename Law::Params pp, typename Law::Params pw) : pp_(pp), pw_(pw) {}
 
   std::string law_name() const override { return Law::name(); }
-  bool needs_rotation() const override { return Law::needs_rotation(pp_) || Law::needs_rotation(pw_); }
+  bool needs_rotation() const override {
+    bool any = Law::needs_rotation(pp_) || Law::needs_rotation(pw_);
+    for (const auto& o : wall_overrides_) any = any || Law::needs_rotation(o.second);
+    return any;
+  }
+
+  void set_wall_params(const std::vector<std::string>& walls, const rockdem::Params& block, double thickness) override {
+    wall_overrides_.push_back({walls, Law::parse(block, thickness)});
+    pw_of_wall_.clear();
+  }
 
   void sync(const NeighborList& nl) override {
     merge(pairs_, state_, nl.particle_pairs());
@@ -262,7 +275,17 @@ class ContactForces final : public ContactModel {
       }
   }
 
+  // Per-wall parameters, resolved by name once the walls exist (the last override naming a wall wins).
+  void resolve_wall_params(const std::vector<Wall>& walls) const {
+    pw_of_wall_.assign(walls.size(), pw_);
+    for (const auto& [names, params] : wall_overrides_)
+      for (size_t w = 0; w < walls.size(); ++w)
+        if (std::find(names.begin(), names.end(), walls[w].name) != names.end()) pw_of_wall_[w] = params;
+  }
+  const typename Law::Params& wall_params(size_t w) const { return w < pw_of_wall_.size() ? pw_of_wall_[w] : pw_; }
+
   void wall_forces(Scene& scene) {
+    if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
     Particles& p = scene.particles;
     const double dt = scene.dt;
     Vec2* force = p.force.data();
@@ -284,10 +307,11 @@ class ContactForces final : public ContactModel {
           continue;
         }
       }
-      const ContactForce f = Law::force(k, wall_state_[c], pw_);
+      const typename Law::Params& pw = pw_of_wall_[wall_pairs_.first[c]];
+      const ContactForce f = Law::force(k, wall_state_[c], pw);
       const Vec2 on_wall = f.fn * n + f.fs * perp(n);
       w.force += on_wall;
-      w.normal_stiffness += Law::normal_stiffness(pw_, k);
+      w.normal_stiffness += Law::normal_stiffness(pw, k);
       ++w.contacts;
       force[i] -= on_wall;
       torque[i] += -k.ri * f.fs - f.moment;
@@ -295,6 +319,7 @@ class ContactForces final : public ContactModel {
   }
 
   ContactSums sums(const Scene& scene) const override {
+    if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
     const Particles& p = scene.particles;
     ContactSums out;
     auto add = [&](const Vec2& branch, const Vec2& f) {  // branch from a particle centre to the contact point
@@ -332,12 +357,13 @@ class ContactForces final : public ContactModel {
       out.sum_force += on_wall.norm();
       add(p.radius[i] * n, -on_wall);
       k.ri = p.radius[i];
-      out.strain_energy += Law::strain_energy(s, k, pw_);
+      out.strain_energy += Law::strain_energy(s, k, wall_params(wall_pairs_.first[c]));
     }
     return out;
   }
 
   double critical_timestep(const Scene& scene) const override {
+    if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
     const Particles& p = scene.particles;
     const size_t n = p.size();
     std::vector<double> kt(n, 0.0), kr(n, 0.0);
@@ -353,10 +379,11 @@ class ContactForces final : public ContactModel {
     }
     for (size_t c = 0; c < wall_pairs_.size(); ++c) {
       const uint32_t i = wall_pairs_.second[c];
-      double kn = Law::max_normal_stiffness(pw_, p.radius[i], 0);
-      double ks = Law::max_shear_stiffness(pw_, p.radius[i], 0);
+      const typename Law::Params& pw = wall_params(wall_pairs_.first[c]);
+      double kn = Law::max_normal_stiffness(pw, p.radius[i], 0);
+      double ks = Law::max_shear_stiffness(pw, p.radius[i], 0);
       kt[i] += std::max(kn, ks);
-      kr[i] += ks * p.radius[i] * p.radius[i] + Law::max_rotational_stiffness(pw_, p.radius[i]);
+      kr[i] += ks * p.radius[i] * p.radius[i] + Law::max_rotational_stiffness(pw, p.radius[i]);
     }
     double best = 1e300;
     bool rotation = needs_rotation();
@@ -529,6 +556,8 @@ class ContactForces final : public ContactModel {
   }
 
   typename Law::Params pp_, pw_;
+  std::vector<std::pair<std::vector<std::string>, typename Law::Params>> wall_overrides_;
+  mutable std::vector<typename Law::Params> pw_of_wall_;  // a cache of wall_overrides_ by wall index
   PairList pairs_, wall_pairs_;
   std::vector<State> state_, wall_state_;
   // Threaded pass: contact chunk bounds, each particle's owning chunk, per-chunk slots (reused every step).

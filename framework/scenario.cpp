@@ -25,7 +25,7 @@ ParamTable common_top_table() {
 
 ParamTable scenario_table() {
   ParamTable t = common_top_table();
-  t.block("wall_contact_law", "overrides of the law's parameters for particle–wall contacts").optional();
+  t.block_or_list("wall_contact_law", "overrides of the law's parameters for particle–wall contacts: a map for all walls, or a list of {walls: [...], ...}").optional();
   t.block("packing_contact_law", "overrides of the law's parameters while the packer runs (e.g. friction: 0 packs densely)").optional();
   t.block("integration", "time step and damping").optional();
   t.block("neighbor", "contact detection").optional();
@@ -138,11 +138,26 @@ Scenario Scenario::build(ConfigNode root) {
       }
     return t;
   };
-  // Written out in full in the resolved configuration, so what walls actually used is on record.
+  // Written out in full in the resolved configuration, so what walls actually used is on record. A map applies
+  // to every wall; a list gives blocks for named walls ({walls: [top, bottom], friction: 0}), the rest
+  // inheriting from contact_law.
   if (!root.has("wall_contact_law")) root.yaml()["wall_contact_law"] = YAML::Node(YAML::NodeType::Map);
   ConfigNode wall_node = root.child("wall_contact_law");
-  Params pw = inheriting(law_node).read(wall_node);
+  std::vector<std::pair<std::vector<std::string>, Params>> per_wall;
+  Params pw;
+  if (wall_node.is_sequence()) {
+    pw = pp;
+    ParamTable t = inheriting(law_node);
+    t.string_list("walls", "walls these parameters apply to");
+    for (size_t k = 0; k < wall_node.size(); ++k) {
+      Params block = t.read(wall_node.at(k));
+      per_wall.push_back({block.list("walls"), block});
+    }
+  } else {
+    pw = inheriting(law_node).read(wall_node);
+  }
   sim->contacts = law.make(pp, pw, sc.ctx_);
+  for (const auto& [names, block] : per_wall) sim->contacts->set_wall_params(names, block, sc.ctx_.thickness);
   if (root.has("packing_contact_law")) {
     ConfigNode pack_node = root.child("packing_contact_law");
     Params pack_pp = inheriting(law_node).read(pack_node);
@@ -183,6 +198,10 @@ Scenario Scenario::build(ConfigNode root) {
   }
 
   const std::vector<std::string> walls = sc.packer_->wall_names();
+  for (size_t k = 0; k < per_wall.size(); ++k)
+    for (const auto& w : per_wall[k].first)
+      if (std::find(walls.begin(), walls.end(), w) == walls.end())
+        wall_node.at(k).child("walls").fail("no wall named '" + w + "' in this specimen");
   ConfigNode phases = root.child("phases");
   if (phases.size() == 0) phases.fail("a scenario needs at least one phase");
   for (size_t k = 0; k < phases.size(); ++k) {

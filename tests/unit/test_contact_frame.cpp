@@ -91,3 +91,32 @@ TEST_CASE("contact frame: shear force and moment turn with a rigidly rotating pa
   CHECK(p.force[1].x() == Approx(-force_j.y()).epsilon(1e-3));
   CHECK(std::abs(p.force[1].y()) < 1e-3 * std::abs(force_j.y()));
 }
+
+TEST_CASE("contact-law assignment: named walls get their own parameters", "[walls]") {
+  // A scenario's `wall_contact_law: [{walls: [top], friction: 0}]`: one disc slides on the bottom wall
+  // (friction 0.5), one under the top wall (frictionless).
+  Simulation sim;
+  sim.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0.5}");
+  const auto* e = Catalog::get().contact_laws.find("linear");
+  sim.contacts->set_wall_params({"top"}, e->table.read(test::yaml("{kn: 1.0e6, friction: 0}")), 1.0);
+  Particles& p = sim.scene.particles;
+  const double r = 0.01;
+  p.add(Vec2(0.1, r - 1e-5), r);    // pressed 10 µm into the bottom wall
+  p.add(Vec2(0.3, 0.2 - r + 1e-5), r);  // and into the top wall
+  assign_masses(p, Material{2650, MassModel::disc}, 1.0);
+  for (int q = 0; q < 2; ++q) {
+    p.fixed[q] = fix_x | fix_y | fix_rotation;
+    p.vel[q] = Vec2(0.01, 0);  // sliding along the walls
+  }
+  sim.scene.walls = make_box(0, 0.4, 0, 0.2, 0.1);
+  sim.scene.local_damping = 0;
+  sim.prepare();
+  sim.begin_phase();
+  for (int k = 0; k < 200; ++k) sim.step({});
+  const Wall& bottom = sim.scene.walls[size_t(sim.scene.wall_index("bottom"))];
+  const Wall& top = sim.scene.walls[size_t(sim.scene.wall_index("top"))];
+  CHECK(bottom.force.y() == Approx(-10.0).epsilon(1e-3));  // kn·δ = 1e6 · 10 µm, pushing the wall down
+  CHECK(std::abs(bottom.force.x()) == Approx(5.0).epsilon(1e-3));  // sliding: μ·F_n
+  CHECK(top.force.y() == Approx(10.0).epsilon(1e-3));
+  CHECK(top.force.x() == 0.0);  // frictionless
+}
