@@ -83,6 +83,8 @@ struct ContactBondLaw {
     s.fs = fs;
     out.fn = fn;
     out.fs = fs;
+    if (out.broke != BreakMode::none)
+      out.released = 0.5 * (out.break_fn * out.break_fn - fn * fn) / p.k.kn + 0.5 * (out.break_fs * out.break_fs - fs * fs) / p.k.ks;
     return out;
   }
 

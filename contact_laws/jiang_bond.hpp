@@ -140,6 +140,10 @@ struct JiangBondLaw {
     out.fn = fn;
     out.fs = fs;
     out.moment = m;
+    if (out.broke != BreakMode::none) {
+      auto energy = [&](double n, double t, double mm) { return 0.5 * n * n / p.k.kn + 0.5 * t * t / p.k.ks + 0.5 * mm * mm / km; };
+      out.released = energy(out.break_fn, out.break_fs, out.break_moment) - energy(fn, fs, m);
+    }
     return out;
   }
 

@@ -43,6 +43,7 @@ struct ContactForce {
   double moment = 0;  // contact moment acting on j
   BreakMode broke = BreakMode::none;  // set on the step a bond breaks
   double break_fn = 0, break_fs = 0, break_moment = 0;  // the loads that broke it
+  double released = 0;  // strain energy the break set free (the bond's share before minus after)
 };
 
 // Bond status kept in a law's state (as a double, so that the state stays plain doubles).

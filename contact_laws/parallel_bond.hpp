@@ -128,6 +128,8 @@ struct ParallelBondLaw {
         out.break_fn = s.bfn;
         out.break_fs = s.bfs;
         out.break_moment = s.bm;
+        out.released = 0.5 * s.bfn * s.bfn / (g.kn_area * g.area) + 0.5 * s.bfs * s.bfs / (g.ks_area * g.area) +
+                       0.5 * s.bm * s.bm / (g.kn_area * g.inertia);
         s.bfn = s.bfs = s.bm = 0;
         s.status = broken;
       }

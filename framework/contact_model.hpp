@@ -41,6 +41,7 @@ struct BondEvent {
   Vec2 point = Vec2::Zero(), normal = Vec2::Zero();
   BreakMode mode = BreakMode::none;
   double fn = 0, fs = 0, moment = 0;
+  double energy = 0;  // strain energy released by the break
 };
 
 // Which pairs a bond installer bonds: gap below `gap` (negative: overlap), both particles in `groups` (a
@@ -552,6 +553,7 @@ class ContactForces final : public ContactModel {
     e.fn = f.break_fn;
     e.fs = f.break_fs;
     e.moment = f.break_moment;
+    e.energy = f.released;
     return e;
   }
 

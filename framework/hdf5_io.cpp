@@ -204,7 +204,7 @@ void save_state(const std::string& path, const Simulation& sim) {
         std::vector<uint64_t> step;
         std::vector<uint32_t> pi, pj;
         std::vector<uint8_t> mode;
-        std::vector<double> time, point, normal, fn, fs, mom;
+        std::vector<double> time, point, normal, fn, fs, mom, energy;
         for (const BondEvent& e : ev) {
           step.push_back(e.step);
           time.push_back(e.time);
@@ -216,6 +216,7 @@ void save_state(const std::string& path, const Simulation& sim) {
           fn.push_back(e.fn);
           fs.push_back(e.fs);
           mom.push_back(e.moment);
+          energy.push_back(e.energy);
         }
         f.group("events");
         f.attr("events", "modes", std::string("1 tension, 2 shear, 3 rolling, 4 compression, 5 combined"));
@@ -229,6 +230,7 @@ void save_state(const std::string& path, const Simulation& sim) {
         f.write("events/normal_force", fn.data(), ev.size());
         f.write("events/shear_force", fs.data(), ev.size());
         f.write("events/moment", mom.data(), ev.size());
+        f.write("events/released_energy", energy.data(), ev.size());
       }
       write_contacts(f, "contacts", sim.contacts->save(false));
       write_contacts(f, "wall_contacts", sim.contacts->save(true));
@@ -303,12 +305,15 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
       auto fn = f.read<double>("events/normal_force");
       auto fs = f.read<double>("events/shear_force");
       auto mom = f.read<double>("events/moment");
+      auto energy = f.read<double>("events/released_energy");
       const size_t ne = step.size();
-      if (time.size() != ne || pi.size() != ne || point.size() != 2 * ne || mode.size() != ne || mom.size() != ne)
+      if (time.size() != ne || pi.size() != ne || point.size() != 2 * ne || mode.size() != ne || mom.size() != ne ||
+          energy.size() != ne)
         throw H5Error("events are inconsistent");
       for (size_t k = 0; k < ne; ++k)
         sim.events.push_back({step[k], time[k], pi[k], pj[k], Vec2(point[2 * k], point[2 * k + 1]),
-                              Vec2(normal[2 * k], normal[2 * k + 1]), BreakMode(mode[k]), fn[k], fs[k], mom[k]});
+                              Vec2(normal[2 * k], normal[2 * k + 1]), BreakMode(mode[k]), fn[k], fs[k], mom[k],
+                              energy[k]});
     }
     for (const char* g : {"contacts", "wall_contacts"}) {
       ContactStateBlock b = read_contacts(f, g);

@@ -104,6 +104,7 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
     m.bonds_intact = b.intact;
     // Every break is an event; the contact store forgets broken bonds whose discs have separated.
     m.bonds_broken = sim.events.size();
+    for (const BondEvent& e : sim.events) m.released_energy += e.energy;
   }
   size_t ncontacts = cs.particle_contacts + cs.wall_contacts;
   m.unbalanced_ratio = (ncontacts > 0 && cs.sum_force > 0)

@@ -25,6 +25,7 @@ struct Measures {
   double kinetic_energy = 0, strain_energy = 0;
   double unbalanced_ratio = 0;
   size_t bonds_intact = 0, bonds_broken = 0;
+  double released_energy = 0;  // strain energy set free by bond breaks so far (J)
 };
 
 // Width and height of the specimen: between the walls where there are walls (side walls, platens),

@@ -19,13 +19,14 @@ class Events final : public Recorder {
     if (dir_.empty()) return;
     CsvWriter csv;
     csv.open(dir_ + "/" + file_, {"step", "time[s]", "particle_i", "particle_j", "x[m]", "y[m]", "normal_x[-]",
-                                  "normal_y[-]", "mode", "normal_force[N]", "shear_force[N]", "moment[N*m]"});
+                                  "normal_y[-]", "mode", "normal_force[N]", "shear_force[N]", "moment[N*m]",
+                                  "released_energy[J]"});
     auto& o = csv.row();
     o << std::setprecision(10);
     for (const BondEvent& e : sim.events)
       o << e.step << ',' << e.time << ',' << e.i << ',' << e.j << ',' << e.point.x() << ',' << e.point.y() << ','
         << e.normal.x() << ',' << e.normal.y() << ',' << break_mode_name(e.mode) << ',' << e.fn << ',' << e.fs
-        << ',' << e.moment << '\n';
+        << ',' << e.moment << ',' << e.energy << '\n';
     csv.finish();
   }
 

@@ -25,7 +25,7 @@ class Series final : public Recorder {
                "stress_top[Pa]", "axial_stress[Pa]", "lateral_stress[Pa]", "deviatoric_stress[Pa]",
                "sxx_contacts[Pa]", "syy_contacts[Pa]", "sxy_contacts[Pa]", "contacts[-]", "wall_contacts[-]",
                "coordination[-]", "kinetic_energy[J]", "strain_energy[J]", "unbalanced_ratio[-]", "bonds_intact[-]",
-               "bonds_broken[-]"});
+               "bonds_broken[-]", "released_energy[J]"});
     csv_.row() << std::setprecision(10);
   }
 
@@ -38,7 +38,7 @@ class Series final : public Recorder {
       << m.axial_stress << ',' << m.lateral_stress << ',' << m.deviator << ',' << m.sxx << ',' << m.syy << ','
       << m.sxy << ',' << m.contacts << ',' << m.wall_contacts << ',' << m.coordination << ','
       << m.kinetic_energy << ',' << m.strain_energy << ',' << m.unbalanced_ratio << ',' << m.bonds_intact << ','
-      << m.bonds_broken << '\n';
+      << m.bonds_broken << ',' << m.released_energy << '\n';
     if (plot_ && m.box) {
       if (curves_.empty() || curves_.back().phase != phase) curves_.push_back({phase, {}, {}, {}, {}});
       Curve& c = curves_.back();

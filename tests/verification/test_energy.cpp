@@ -17,10 +17,12 @@ namespace {
 struct EnergyTrace {
   double worst, drift;
   uint64_t builds;
+  size_t breaks;
+  double released;  // released energy at the end, relative to the initial energy
 };
 
 EnergyTrace energy_trace(const std::string& law, const std::string& params, bool bonded, bool walls, double speed,
-                         double dt_safety = 0.1) {
+                         double dt_safety = 0.1, bool breaks = false) {
   Simulation sim;
   sim.contacts = test::make_law(law, params);
   Particles& p = sim.scene.particles;
@@ -55,7 +57,7 @@ EnergyTrace energy_trace(const std::string& law, const std::string& params, bool
       const double w = 0.5 * (before_w[i] + p.omega[i]);
       ke += 0.5 * p.inertia[i] * w * w;
     }
-    return ke + m.strain_energy;
+    return ke + m.strain_energy + m.released_energy;
   };
   const double e0 = energy();
   const int steps = 40000, every = 100;
@@ -69,14 +71,14 @@ EnergyTrace energy_trace(const std::string& law, const std::string& params, bool
       worst = std::max(worst, std::abs(e - e0) / e0);
     }
   }
-  CHECK(sim.events.empty());
+  if (!breaks) CHECK(sim.events.empty());
   const size_t tenth = trace.size() / 10;
   double first = 0, last = 0;
   for (size_t k = 0; k < tenth; ++k) {
     first += trace[k] / double(tenth);
     last += trace[trace.size() - 1 - k] / double(tenth);
   }
-  return {worst, (last - first) / e0, sim.neighbors.builds()};
+  return {worst, (last - first) / e0, sim.neighbors.builds(), sim.events.size(), measure(sim, ref).released_energy / e0};
 }
 
 }  // namespace
@@ -109,4 +111,22 @@ TEST_CASE("energy: the bonded excursion is the integrator's O(dt^2), not a leak"
   EnergyTrace fine = energy_trace("jiang_bond", jiang, true, false, 0.05, 0.1);
   INFO("excursion at safety 0.2: " << coarse.worst << ", at 0.1: " << fine.worst);
   CHECK(fine.worst < 0.3 * coarse.worst);  // halving dt quarters it
+}
+
+TEST_CASE("energy: with breakage, kinetic + strain + released energy stays constant", "[energy][bonds]") {
+  // Weak bonds break under the random motion; residual friction and rolling resistance are zero, so what a
+  // break does not release stays elastic, and the budget must close — up to the explicit scheme's error at
+  // each break (a force that drops within a step), which halves with the time step.
+  const char* jiang = "{kn: 1.0e6, ks: 4.0e5, tensile_strength: 3.0e3 Pa, compressive_strength: 3.0e4 Pa, shear_strength: 1.0e4 Pa, friction: 0, rolling_residual: 0}";
+  const char* parallel = "{kn: 1.0e6, ks: 4.0e5, friction: 0, bond_modulus: 1.0e8, tensile_strength: 1.5e4 Pa, shear_strength: 1.0e7 Pa}";
+  for (auto [law, params] : {std::pair{"jiang_bond", jiang}, std::pair{"parallel_bond", parallel}}) {
+    EnergyTrace t = energy_trace(law, params, true, false, 0.05, 0.1, true);
+    EnergyTrace fine = energy_trace(law, params, true, false, 0.05, 0.05, true);
+    INFO(law << ": " << t.breaks << " breaks released " << t.released << " of the energy; budget error " << t.worst
+             << " (drift " << t.drift << "), at half the step " << fine.worst);
+    CHECK(t.breaks > 100);
+    CHECK(t.released > 5 * t.worst);  // the accounting matters: leaving it out would break the budget
+    CHECK(t.worst < 0.03);
+    CHECK(fine.worst < 0.65 * t.worst);  // first order in dt: integration error at the breaks, not a leak
+  }
 }
