@@ -59,6 +59,7 @@ std::vector<std::string> ConfigNode::keys() const {
 }
 
 std::string ConfigNode::where() const {
+  if (!src_) return "(state file)";
   // A value that came from --set is reported as such: it has no line in the file.
   for (const auto& [key, text] : src_->overrides) {
     if (path_ == key || path_.starts_with(key + ".") || path_.starts_with(key + "["))

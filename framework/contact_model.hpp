@@ -83,6 +83,8 @@ class ContactModel {
 
   // Parameters for the contacts with the named walls only (the law's parameter block, validated).
   virtual void set_wall_params(const std::vector<std::string>& walls, const Params& block, double thickness) = 0;
+  // Parameters for particle–particle contacts whose two particles are both in one of the groups of `mask`.
+  virtual void set_group_params(uint64_t mask, const Params& block, double thickness) = 0;
 
   // One particle–particle contact, by its index in the sorted pair list (for the two-particle contact test).
   virtual size_t pair_count() const = 0;
@@ -165,6 +167,12 @@ class ContactForces final : public ContactModel {
     return any;
   }
 
+  void set_group_params(uint64_t mask, const rockdem::Params& block, double thickness) override {
+    param_sets_.push_back(Law::parse(block, thickness));
+    group_masks_.push_back(mask);
+    pair_sets_version_ = ~uint64_t(0);
+  }
+
   void set_wall_params(const std::vector<std::string>& walls, const rockdem::Params& block, double thickness) override {
     wall_overrides_.push_back({walls, Law::parse(block, thickness)});
     pw_of_wall_.clear();
@@ -173,11 +181,13 @@ class ContactForces final : public ContactModel {
   void sync(const NeighborList& nl) override {
     merge(pairs_, state_, nl.particle_pairs());
     merge(wall_pairs_, wall_state_, nl.wall_pairs());
+    pair_sets_version_ = ~uint64_t(0);
     chunk_threads_ = 0;
   }
 
   void compute(Scene& scene, int threads) override {
     pair_steps_ += pairs_.size();
+    if (!group_masks_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene.particles, scene.groups_version);
     if (threads > 1 && threads < 255 && pairs_.size() > 1024)
       particle_forces_parallel(scene.particles, scene.dt, threads);
     else
@@ -204,7 +214,7 @@ class ContactForces final : public ContactModel {
         }
         fill_apart(p, i, j, dt, n, k);
       }
-      const ContactForce f = Law::force(k, st[c], pp_);
+      const ContactForce f = Law::force(k, st[c], params_of(c));
       if constexpr (Law::breaks)
         if (f.broke != BreakMode::none) events_.push_back(event(p, i, j, n, k, f));
       const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
@@ -245,7 +255,7 @@ class ContactForces final : public ContactModel {
             }
             fill_apart(p, i, j, dt, n, k);
           }
-          const ContactForce f = Law::force(k, st[c], pp_);
+          const ContactForce f = Law::force(k, st[c], params_of(c));
           if constexpr (Law::breaks)
             if (f.broke != BreakMode::none) chunk_events.push_back(event(p, i, j, n, k, f));
           const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
@@ -274,6 +284,19 @@ class ContactForces final : public ContactModel {
         force[sl.particle] += sl.force;
         torque[sl.particle] += sl.torque;
       }
+  }
+
+  // Parameters of particle–particle contact c: the law's, or a group's (both particles in it; last wins).
+  const typename Law::Params& params_of(size_t c) const {
+    return group_masks_.empty() ? pp_ : (pair_set_[c] ? param_sets_[pair_set_[c] - 1] : pp_);
+  }
+  void assign_pair_sets(const Particles& p, uint64_t version) const {
+    pair_set_.assign(pairs_.size(), 0);
+    for (size_t c = 0; c < pairs_.size(); ++c)
+      for (size_t g = 0; g < group_masks_.size(); ++g)
+        if ((p.groups[pairs_.first[c]] & group_masks_[g]) && (p.groups[pairs_.second[c]] & group_masks_[g]))
+          pair_set_[c] = uint8_t(g + 1);
+    pair_sets_version_ = version;
   }
 
   // Per-wall parameters, resolved by name once the walls exist (the last override naming a wall wins).
@@ -321,6 +344,7 @@ class ContactForces final : public ContactModel {
 
   ContactSums sums(const Scene& scene) const override {
     if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
+    if (!group_masks_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene.particles, scene.groups_version);
     const Particles& p = scene.particles;
     ContactSums out;
     auto add = [&](const Vec2& branch, const Vec2& f) {  // branch from a particle centre to the contact point
@@ -343,7 +367,7 @@ class ContactForces final : public ContactModel {
       add(-p.radius[j] * n, fj);
       k.ri = p.radius[i];
       k.rj = p.radius[j];
-      out.strain_energy += Law::strain_energy(s, k, pp_);
+      out.strain_energy += Law::strain_energy(s, k, params_of(c));
     }
     for (size_t c = 0; c < wall_pairs_.size(); ++c) {
       const Wall& w = scene.walls[wall_pairs_.first[c]];
@@ -365,16 +389,18 @@ class ContactForces final : public ContactModel {
 
   double critical_timestep(const Scene& scene) const override {
     if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
+    if (!group_masks_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene.particles, scene.groups_version);
     const Particles& p = scene.particles;
     const size_t n = p.size();
     std::vector<double> kt(n, 0.0), kr(n, 0.0);
     for (size_t c = 0; c < pairs_.size(); ++c) {
       const uint32_t i = pairs_.first[c], j = pairs_.second[c];
-      double kn = Law::max_normal_stiffness(pp_, p.radius[i], p.radius[j]);
-      double ks = Law::max_shear_stiffness(pp_, p.radius[i], p.radius[j]);
+      const typename Law::Params& pc = params_of(c);
+      double kn = Law::max_normal_stiffness(pc, p.radius[i], p.radius[j]);
+      double ks = Law::max_shear_stiffness(pc, p.radius[i], p.radius[j]);
       kt[i] += std::max(kn, ks);
       kt[j] += std::max(kn, ks);
-      const double krot = Law::max_rotational_stiffness(pp_, 2 * p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]));
+      const double krot = Law::max_rotational_stiffness(pc, 2 * p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]));
       kr[i] += ks * p.radius[i] * p.radius[i] + krot;
       kr[j] += ks * p.radius[j] * p.radius[j] + krot;
     }
@@ -465,6 +491,7 @@ class ContactForces final : public ContactModel {
     st.resize(pl.size());
     if (!st.empty()) std::memcpy(st.data(), b.values.data(), st.size() * sizeof(State));
     chunk_threads_ = 0;
+    pair_sets_version_ = ~uint64_t(0);
   }
 
  private:
@@ -560,6 +587,10 @@ class ContactForces final : public ContactModel {
   typename Law::Params pp_, pw_;
   std::vector<std::pair<std::vector<std::string>, typename Law::Params>> wall_overrides_;
   mutable std::vector<typename Law::Params> pw_of_wall_;  // a cache of wall_overrides_ by wall index
+  std::vector<typename Law::Params> param_sets_;         // group overrides, in order
+  std::vector<uint64_t> group_masks_;
+  mutable std::vector<uint8_t> pair_set_;                // per pair: 0 the law's, k the k-th group's
+  mutable uint64_t pair_sets_version_ = ~uint64_t(0);
   PairList pairs_, wall_pairs_;
   std::vector<State> state_, wall_state_;
   // Threaded pass: contact chunk bounds, each particle's owning chunk, per-chunk slots (reused every step).

@@ -341,4 +341,13 @@ std::vector<std::string> read_wall_names(const std::string& path) {
   }
 }
 
+std::vector<std::string> read_group_names(const std::string& path) {
+  try {
+    H5File f(path, false);
+    return split(f.attr_string("/", "group_names"));
+  } catch (const H5Error& e) {
+    throw ConfigError(path + ": not a readable rockdem state file: " + e.what());
+  }
+}
+
 }  // namespace rockdem

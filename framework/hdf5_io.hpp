@@ -17,5 +17,6 @@ void load_state(const std::string& path, Simulation& sim, std::string& note);
 
 // The names of the walls in a state file (a cheap check of the file before a run).
 std::vector<std::string> read_wall_names(const std::string& path);
+std::vector<std::string> read_group_names(const std::string& path);
 
 }  // namespace rockdem

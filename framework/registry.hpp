@@ -3,6 +3,7 @@
 // register function per folder (called from Catalog::get), not through static initialisers, which linkers
 // drop from static libraries.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,14 @@ struct BuildContext {
   Material material;
   std::string scenario_dir;  // relative file names in a scenario are relative to its folder
   uint64_t seed = 1;
+  // Named particle groups, one bit each, numbered in the order a scenario first names them. Shared so that
+  // a group modifier and the components that filter by group agree on the bit.
+  std::shared_ptr<std::vector<std::string>> groups = std::make_shared<std::vector<std::string>>();
+  // Where each group was first named, and which groups something actually fills (a group modifier, or a
+  // loaded specimen): a filter on a group nothing fills is a mistake worth an error.
+  std::shared_ptr<std::map<std::string, ConfigNode>> group_first_use = std::make_shared<std::map<std::string, ConfigNode>>();
+  std::shared_ptr<std::vector<std::string>> groups_filled = std::make_shared<std::vector<std::string>>();
+  uint64_t group_bit(const std::string& name, const ConfigNode& where) const;
 };
 
 class Packer {

@@ -26,6 +26,7 @@ ParamTable common_top_table() {
 ParamTable scenario_table() {
   ParamTable t = common_top_table();
   t.block_or_list("wall_contact_law", "overrides of the law's parameters for particle–wall contacts: a map for all walls, or a list of {walls: [...], ...}").optional();
+  t.block_list("group_contact_law", "parameter blocks for contacts between particles of named groups: [{groups: [...], ...}]").optional();
   t.block("packing_contact_law", "overrides of the law's parameters while the packer runs (e.g. friction: 0 packs densely)").optional();
   t.block("integration", "time step and damping").optional();
   t.block("neighbor", "contact detection").optional();
@@ -158,6 +159,17 @@ Scenario Scenario::build(ConfigNode root) {
   }
   sim->contacts = law.make(pp, pw, sc.ctx_);
   for (const auto& [names, block] : per_wall) sim->contacts->set_wall_params(names, block, sc.ctx_.thickness);
+  if (root.has("group_contact_law")) {
+    ConfigNode gl = root.child("group_contact_law");
+    ParamTable t = inheriting(law_node);
+    t.string_list("groups", "the groups (both particles in one of them)");
+    for (size_t k = 0; k < gl.size(); ++k) {
+      Params block = t.read(gl.at(k));
+      uint64_t mask = 0;
+      for (const auto& g : block.list("groups")) mask |= sc.ctx_.group_bit(g, block.node("groups"));
+      sim->contacts->set_group_params(mask, block, sc.ctx_.thickness);
+    }
+  }
   if (root.has("packing_contact_law")) {
     ConfigNode pack_node = root.child("packing_contact_law");
     Params pack_pp = inheriting(law_node).read(pack_node);
@@ -237,6 +249,9 @@ Scenario Scenario::build(ConfigNode root) {
     }
     sc.phases_.push_back(std::move(ph));
   }
+  for (const auto& [name, where] : *sc.ctx_.group_first_use)
+    if (std::find(sc.ctx_.groups_filled->begin(), sc.ctx_.groups_filled->end(), name) == sc.ctx_.groups_filled->end())
+      where.fail("group '" + name + "' is never filled: add a group modifier (kind: group, name: " + name + ") to an earlier phase");
   sc.sim_ = std::move(sim);
   return sc;
 }
@@ -265,6 +280,7 @@ RunResult Scenario::run(const RunOptions& opt) {
                "), seed " + std::to_string(sim.seed));
   Progress progress(!opt.quiet);
   sim.threads = opt.threads;
+  sim.scene.group_names = *ctx_.groups;
   sim.scene.thickness = ctx_.thickness;
   for (auto& r : recorders_) r->begin(rc);
   auto finish_outputs = [&] {

@@ -13,7 +13,8 @@ struct Scene {
   Particles particles;
   std::vector<Wall> walls;
   BoundaryBox box;
-  std::vector<std::string> group_names;
+  std::vector<std::string> group_names;  // bit g of Particles::groups is group_names[g]
+  uint64_t groups_version = 0;           // bumped whenever group membership changes
   double thickness = 1.0;  // out-of-plane thickness t, m
   double time = 0;
   uint64_t step = 0;

@@ -35,6 +35,7 @@ class BondInstaller final : public Modifier {
 void register_bond_installer(Catalog& c) {
   ParamTable t;
   t.number("gap", units::length, "bond pairs whose gap is below this (0: touching or overlapping pairs)").def(0.0).min(0);
+  t.string_list("groups", "bond only pairs whose two particles are in one of these groups").optional();
   t.number("x_min", units::length, "region: bond only pairs with both centres inside").optional();
   t.number("x_max", units::length, "region right edge").optional();
   t.number("y_min", units::length, "region bottom edge").optional();
@@ -45,6 +46,8 @@ void register_bond_installer(Catalog& c) {
                      sel.gap = p.num("gap");
                      // A tiny tolerance keeps exactly touching pairs (gap = 0 up to rounding) bonded.
                      if (sel.gap == 0) sel.gap = 1e-12;
+                     if (p.has("groups"))
+                       for (const auto& g : p.list("groups")) sel.groups |= ctx.group_bit(g, p.node("groups"));
                      const char* keys[4] = {"x_min", "x_max", "y_min", "y_max"};
                      int given = 0;
                      for (const char* k : keys) given += p.has(k);
@@ -59,6 +62,11 @@ void register_bond_installer(Catalog& c) {
                    }});
 }
 
-void register_modifiers(Catalog& c) { register_bond_installer(c); }
+void register_group(Catalog& c);
+
+void register_modifiers(Catalog& c) {
+  register_bond_installer(c);
+  register_group(c);
+}
 
 }  // namespace rockdem

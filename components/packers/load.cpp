@@ -16,9 +16,21 @@ class LoadSpecimen final : public Packer {
   LoadSpecimen(std::string path, std::vector<std::string> walls, bool reset_clock)
       : path_(std::move(path)), walls_(std::move(walls)), reset_clock_(reset_clock) {}
 
-  void pack(Simulation& sim, const BuildContext&, Progress*) override {
+  void pack(Simulation& sim, const BuildContext& ctx, Progress*) override {
     std::string note;
     load_state(path_, sim, note);
+    // Group bits follow this scenario's numbering: the file's groups are matched by name.
+    const std::vector<std::string> saved = sim.scene.group_names;
+    std::vector<uint64_t> bit_of(saved.size());
+    for (size_t g = 0; g < saved.size(); ++g) bit_of[g] = ctx.group_bit(saved[g], ConfigNode());
+    for (uint64_t& m : sim.scene.particles.groups) {
+      uint64_t out = 0;
+      for (size_t g = 0; g < saved.size(); ++g)
+        if (m & (uint64_t(1) << g)) out |= bit_of[g];
+      m = out;
+    }
+    sim.scene.group_names = *ctx.groups;
+    ++sim.scene.groups_version;
     if (!note.empty()) sim.log.line("load: " + note);
     if (reset_clock_) {
       sim.scene.time = 0;
@@ -50,6 +62,7 @@ void register_load(Catalog& c) {
                    std::vector<std::string> walls;
                    try {
                      walls = read_wall_names(path);
+                     for (const auto& g : read_group_names(path)) ctx.groups_filled->push_back(g);
                    } catch (const ConfigError& e) {
                      p.node("file").fail(e.what());
                    }

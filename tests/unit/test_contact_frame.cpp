@@ -120,3 +120,62 @@ TEST_CASE("contact-law assignment: named walls get their own parameters", "[wall
   CHECK(top.force.y() == Approx(10.0).epsilon(1e-3));
   CHECK(top.force.x() == 0.0);  // frictionless
 }
+
+TEST_CASE("contact-law assignment: pairs inside a group get the group's parameters", "[groups]") {
+  // Two pressed pairs sliding at the same rate; the pair whose discs are both in group 0 is frictionless.
+  Simulation sim;
+  sim.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0.5}");
+  const auto* e = Catalog::get().contact_laws.find("linear");
+  sim.contacts->set_group_params(1, e->table.read(test::yaml("{kn: 1.0e6, friction: 0}")), 1.0);
+  Particles& p = sim.scene.particles;
+  const double r = 0.01, overlap = 1e-5;
+  for (double y : {0.0, 0.1}) {
+    p.add(Vec2(0, y), r);
+    p.add(Vec2(2 * r - overlap, y), r);
+  }
+  assign_masses(p, Material{2650, MassModel::disc}, 1.0);
+  p.groups[0] = p.groups[1] = 1;  // the first pair
+  for (size_t q = 0; q < 4; ++q) p.fixed[q] = fix_x | fix_y | fix_rotation;
+  p.vel[1] = p.vel[3] = Vec2(0, 1e-3);  // the second disc of each pair slides ~35 µm along the contact
+  sim.scene.local_damping = 0;
+  sim.prepare();
+  sim.begin_phase();
+  for (int k = 0; k < 50; ++k) sim.step({});
+  p.vel[1] = p.vel[3] = Vec2::Zero();
+  sim.step({});  // forces evaluated where the discs now are
+  // In each pair's contact frame (the pairs have turned a little as they slid).
+  auto frame = [&](size_t a, size_t b) {
+    Vec2 n = (p.pos[b] - p.pos[a]).normalized();
+    return std::pair{p.force[b].dot(n), p.force[b].dot(perp(n))};
+  };
+  auto [fn_group, fs_group] = frame(0, 1);
+  auto [fn_default, fs_default] = frame(2, 3);
+  CHECK(fn_group == Approx(10.0).epsilon(0.01));
+  CHECK(std::abs(fs_group) < 1e-12);                                     // group pair: frictionless
+  CHECK(std::abs(fs_default) == Approx(0.5 * fn_default).epsilon(1e-9));  // default pair: sliding at μ·F_n
+}
+
+TEST_CASE("groups: a bond installer bonds only pairs inside its groups", "[groups]") {
+  auto sc = Scenario::build(test::yaml(R"(
+contact_law: {name: jiang_bond, kn: 1.0e7, tensile_strength: 1 MPa, compressive_strength: 10 MPa, shear_strength: 2 MPa}
+specimen: {packer: hex_lattice, columns: 10, rows: 10, radius: 1 mm}
+phases:
+  - name: bond
+    modifiers:
+      - {kind: group, name: core, x_min: 0, x_max: 10 mm, y_min: 0, y_max: 20 mm}
+      - {kind: bond_installer, groups: [core]}
+    stop: {steps: 1}
+)"));
+  RunOptions opt;
+  opt.quiet = true;
+  RunResult r = sc.run(opt);
+  // Touching pairs of the lattice with both centres left of x = 10 mm.
+  const Particles& p = sc.simulation().scene.particles;
+  size_t expected = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = i + 1; j < p.size(); ++j)
+      if ((p.pos[j] - p.pos[i]).norm() < p.radius[i] + p.radius[j] + 1e-9 && p.pos[i].x() <= 0.01 && p.pos[j].x() <= 0.01)
+        ++expected;
+  CHECK(expected > 50);
+  CHECK(r.final.bonds_intact == expected);
+}
