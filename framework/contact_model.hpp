@@ -203,6 +203,9 @@ class ContactForces final : public ContactModel {
     Vec2* force = p.force.data();
     double* torque = p.torque.data();
     const size_t nc = pairs_.size();
+    // A local copy: the compiler can keep the parameters in registers, as nothing written here aliases them.
+    const typename Law::Params base = pp_;
+    const bool grouped = !group_masks_.empty();
     for (size_t c = 0; c < nc; ++c) {
       const uint32_t i = fi[c], j = fj[c];
       Vec2 n;
@@ -214,7 +217,7 @@ class ContactForces final : public ContactModel {
         }
         fill_apart(p, i, j, dt, n, k);
       }
-      const ContactForce f = Law::force(k, st[c], params_of(c));
+      const ContactForce f = Law::force(k, st[c], grouped ? params_of(c) : base);
       if constexpr (Law::breaks)
         if (f.broke != BreakMode::none) events_.push_back(event(p, i, j, n, k, f));
       const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
@@ -237,6 +240,8 @@ class ContactForces final : public ContactModel {
     Vec2* force = p.force.data();
     double* torque = p.torque.data();
     const uint8_t* owner = owner_.data();
+    const typename Law::Params base = pp_;
+    const bool grouped = !group_masks_.empty();
 #pragma omp parallel num_threads(threads)
     {
 #pragma omp for schedule(static, 1)
@@ -255,7 +260,7 @@ class ContactForces final : public ContactModel {
             }
             fill_apart(p, i, j, dt, n, k);
           }
-          const ContactForce f = Law::force(k, st[c], params_of(c));
+          const ContactForce f = Law::force(k, st[c], grouped ? params_of(c) : base);
           if constexpr (Law::breaks)
             if (f.broke != BreakMode::none) chunk_events.push_back(event(p, i, j, n, k, f));
           const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
