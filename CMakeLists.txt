@@ -25,12 +25,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 
 file(GLOB ROCKDEM_LIB_SOURCES CONFIGURE_DEPENDS
   framework/*.cpp contact_laws/*.cpp components/*.cpp components/*/*.cpp)
 add_library(rockdem_core STATIC ${ROCKDEM_LIB_SOURCES})
 target_include_directories(rockdem_core PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(rockdem_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} Threads::Threads OpenMP::OpenMP_CXX)
+target_link_libraries(rockdem_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} Threads::Threads OpenMP::OpenMP_CXX PkgConfig::LUA)
 target_compile_definitions(rockdem_core PUBLIC
   ROCKDEM_VERSION="${PROJECT_VERSION}"
   ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "framework/errors.hpp"
+#include "framework/lua_bridge.hpp"
 
 namespace rockdem {
 
@@ -128,21 +129,25 @@ ConfigNode ConfigTree::from_yaml(YAML::Node root, const std::string& label) {
   return n;
 }
 
-ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std::string>& sets) {
+ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std::string>& sets, bool unsafe_lua) {
   auto src = std::make_shared<SourceInfo>();
   src->file = path;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw ConfigError(path + ": cannot open scenario file: " +
                       (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open scenario file");
   YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": (yaml): malformed YAML: " + e.msg);
+  if (path.ends_with(".lua")) {
+    root = lua::load_scenario(path, unsafe_lua);
+  } else {
+    std::ifstream in(path);
+    if (!in) throw ConfigError(path + ": cannot open scenario file");
+    try {
+      root = YAML::Load(in);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                        ": (yaml): malformed YAML: " + e.msg);
+    }
   }
   if (!root.IsMap())
     throw ConfigError(path + ":1:1: (top level): a scenario must be a map of keys, found " +

@@ -74,7 +74,8 @@ class ConfigNode {
 // Loads a scenario file and applies --set overrides. Malformed YAML and missing files are ConfigErrors.
 class ConfigTree {
  public:
-  static ConfigNode load_file(const std::string& path, const std::vector<std::string>& sets = {});
+  // A .lua file is run (sandboxed unless unsafe_lua) and the table it returns is the tree.
+  static ConfigNode load_file(const std::string& path, const std::vector<std::string>& sets = {}, bool unsafe_lua = false);
   static ConfigNode from_yaml(YAML::Node root, const std::string& label);
 };
 

@@ -52,6 +52,7 @@ class LegDriver final : public Controller {
   void begin(Scene&) override {}
   void end(Scene&) override {}
   std::string describe() const override { return "contact-test driver"; }
+  std::string kind() const override { return "contact_test"; }
   void apply(Scene& scene) override {
     Particles& p = scene.particles;
     un_force = un, us_force = us, th_force = theta;

@@ -19,6 +19,10 @@ class Controller {
   virtual bool has_target() const { return false; }
   virtual std::string describe() const = 0;
   virtual std::vector<std::string> wall_names() const { return {}; }
+  // A script's change of a setting ("velocity" of a platen, "stress" of a servo). Returns false when this
+  // controller has no such setting; throws std::invalid_argument for a value out of range.
+  virtual bool set(const std::string& what, double value) { (void)what, (void)value; return false; }
+  virtual std::string kind() const = 0;
 };
 
 }  // namespace rockdem

@@ -19,7 +19,7 @@ ParamTable StopRule::table() {
   return t;
 }
 
-StopRule StopRule::parse(const ConfigNode& node) {
+StopRule StopRule::parse(const ConfigNode& node, bool scripted) {
   Params p = table().read(node);
   StopRule r;
   if (p.has("steps")) r.steps = uint64_t(p.integer("steps"));
@@ -30,8 +30,8 @@ StopRule StopRule::parse(const ConfigNode& node) {
   r.servo_tolerance = p.num("servo_tolerance");
   r.max_steps = uint64_t(p.integer("max_steps"));
   r.check_every = uint64_t(p.integer("check_every"));
-  if (!r.steps && !r.time && !r.axial_strain && !r.peak_drop && !r.equilibrium)
-    node.fail("a phase needs a stop condition: one of steps, time, axial_strain, peak_drop, equilibrium");
+  if (!scripted && !r.steps && !r.time && !r.axial_strain && !r.peak_drop && !r.equilibrium)
+    node.fail("a phase needs a stop condition: one of steps, time, axial_strain, peak_drop, equilibrium (or a script that calls run.finish())");
   return r;
 }
 
@@ -55,6 +55,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
     sim.log.line(os.str());
   }
   if (hooks.progress) hooks.progress->begin_phase(phase.name);
+  if (phase.script) phase.script->begin(sim, controllers, measure(sim, ref));
 
   const StopRule& stop = phase.stop;
   const bool needs_measures = stop.axial_strain || stop.peak_drop || stop.equilibrium;
@@ -70,7 +71,13 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
     bool record_now = false;
     for (Recorder* r : hooks.recorders) record_now = record_now || n % r->interval() == 0;
     const bool check_now = n % stop.check_every == 0;
-    if (record_now || (check_now && needs_measures)) m = measure(sim, ref);
+    const bool script_now = phase.script && n % phase.script->every() == 0;
+    if (record_now || script_now || (check_now && needs_measures)) m = measure(sim, ref);
+    bool script_done = false;
+    if (script_now) {
+      peak = std::max(peak, m.deviator);
+      script_done = phase.script->update(sim, controllers, m, peak);
+    }
     if (record_now)
       for (Recorder* r : hooks.recorders)
         if (n % r->interval() == 0) r->record(sim, phase.name, m);
@@ -80,6 +87,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
     if (stop.time) fraction = std::max(fraction, (scene.time - start_time) / *stop.time);
 
     std::string reason;
+    if (script_done) reason = "finished by the script";
     if (stop.steps && n >= *stop.steps) reason = "steps reached";
     if (stop.time && scene.time - start_time >= *stop.time) reason = "time reached";
     if (check_now && needs_measures) {

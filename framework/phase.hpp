@@ -27,11 +27,22 @@ struct StopRule {
   uint64_t check_every = 100;
 
   static ParamTable table();
-  static StopRule parse(const ConfigNode& node);
+  static StopRule parse(const ConfigNode& node, bool scripted = false);
+};
+
+// A script that drives a phase (Lua): it reads what the run measures and sets what the controllers do.
+class PhaseScript {
+ public:
+  virtual ~PhaseScript() = default;
+  virtual uint64_t every() const = 0;
+  virtual void begin(Simulation& sim, std::vector<Controller*>& controllers, const Measures& m) = 0;
+  // Returns true when the script marked the phase finished.
+  virtual bool update(Simulation& sim, std::vector<Controller*>& controllers, const Measures& m, double peak) = 0;
 };
 
 struct Phase {
   std::string name;
+  std::unique_ptr<PhaseScript> script;  // optional
   std::vector<std::unique_ptr<Modifier>> modifiers;  // applied once, when the phase starts
   std::vector<std::unique_ptr<Controller>> controllers;
   StopRule stop;

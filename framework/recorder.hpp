@@ -1,12 +1,14 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include "framework/measure.hpp"
 
 namespace rockdem {
 
 struct RunContext {
-  std::string run_dir;  // empty: nothing is written (bench, check)
+  std::string run_dir;                    // empty: nothing is written (bench, check)
+  std::vector<std::string> user_columns;  // recorded by phase scripts
 };
 
 // A recorder writes something every `interval()` steps; files go to the run folder under a temporary name

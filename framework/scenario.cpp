@@ -8,6 +8,7 @@
 
 #include "framework/errors.hpp"
 #include "framework/hdf5_io.hpp"
+#include "framework/lua_bridge.hpp"
 
 namespace rockdem {
 
@@ -66,6 +67,16 @@ ParamTable phase_table() {
   t.number("local_damping", units::none, "local damping for this phase").optional().min(0).below(1);
   t.string("save_specimen", "save the state at the end of the phase to this file in the run folder").optional();
   t.boolean("zero_velocities", "set particle velocities to zero at the end of the phase").def(false);
+  t.block("lua", "a Lua script driving the phase: {script: file, every: N, columns: [...], args: {...}}").optional();
+  return t;
+}
+
+ParamTable lua_phase_table() {
+  ParamTable t;
+  t.string("script", "Lua file defining update(run) (and optionally begin(run)), relative to the scenario");
+  t.integer("every", "steps between calls of update(run)").def(int64_t(100)).min(1);
+  t.string_list("columns", "columns the script records into series.csv with run.record(name, value)").def_list({});
+  t.block("args", "values handed to the script as run.args (quantities with units converted to SI)").optional();
   return t;
 }
 
@@ -102,7 +113,7 @@ void write_whole(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-Scenario Scenario::build(ConfigNode root) {
+Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
   Scenario sc;
   sc.root_ = root;
   const Catalog& cat = Catalog::get();
@@ -221,7 +232,22 @@ Scenario Scenario::build(ConfigNode root) {
     Params pp_phase = phase_table().read(pn);
     Phase ph;
     ph.name = pp_phase.str("name");
-    ph.stop = StopRule::parse(pn.child("stop"));
+    if (pn.has("lua")) {
+      ConfigNode ln = pn.child("lua");
+      Params lp = lua_phase_table().read(ln);
+      lua::ScriptSpec spec;
+      const std::string& name = lp.str("script");
+      spec.path = (name.starts_with("/") || sc.ctx_.scenario_dir.empty()) ? name : sc.ctx_.scenario_dir + "/" + name;
+      if (!std::filesystem::is_regular_file(spec.path)) lp.node("script").fail("no such Lua script '" + spec.path + "'");
+      spec.every = uint64_t(lp.integer("every"));
+      spec.columns = lp.list("columns");
+      if (ln.has("args")) spec.args = YAML::Clone(ln.yaml()["args"]);
+      spec.unsafe = unsafe_lua;
+      ph.script = lua::make_phase_script(spec);
+      for (const auto& c : spec.columns)
+        if (std::find(sc.user_columns_.begin(), sc.user_columns_.end(), c) == sc.user_columns_.end()) sc.user_columns_.push_back(c);
+    }
+    ph.stop = StopRule::parse(pn.child("stop"), ph.script != nullptr);
     if (pp_phase.has("local_damping")) ph.local_damping = pp_phase.num("local_damping");
     if (pp_phase.has("save_specimen")) ph.save_specimen = pp_phase.str("save_specimen");
     ph.zero_velocities = pp_phase.flag("zero_velocities");
@@ -269,6 +295,7 @@ RunResult Scenario::run(const RunOptions& opt) {
   Simulation& sim = *sim_;
   RunResult result;
   RunContext rc;
+  rc.user_columns = user_columns_;
   if (!opt.out_dir.empty()) {
     rc.run_dir = opt.out_dir;
     std::filesystem::create_directories(rc.run_dir);
@@ -321,6 +348,11 @@ RunResult Scenario::run(const RunOptions& opt) {
     result.phase_steps = sim.scene.step - step0;
     result.pair_steps = sim.contacts->pair_steps() - pairs0;
   } catch (const SimulationError& e) {
+    sim.log.line("error: " + std::string(e.what()));
+    finish_outputs();
+    throw;
+  } catch (const ConfigError& e) {
+    // A script error: what was recorded so far and the state (a checkpoint to load) stay in the folder.
     sim.log.line("error: " + std::string(e.what()));
     finish_outputs();
     throw;

@@ -30,7 +30,7 @@ struct RunResult {
 
 class Scenario {
  public:
-  static Scenario build(ConfigNode root);
+  static Scenario build(ConfigNode root, bool unsafe_lua = false);
   std::string resolved_yaml() const;
   RunResult run(const RunOptions& options);  // throws SimulationError on failure, after saving what it has
 
@@ -46,6 +46,7 @@ class Scenario {
   std::unique_ptr<ContactModel> packing_contacts_;  // used while the packer runs, when the scenario asks
   std::vector<Phase> phases_;
   std::vector<std::unique_ptr<Recorder>> recorders_;
+  std::vector<std::string> user_columns_;  // declared by phase scripts, recorded in series.csv
 };
 
 // The tables of the scenario's own blocks, for validation and for `rockdem list`.
@@ -56,5 +57,6 @@ ParamTable material_table();
 ParamTable integration_table();
 ParamTable neighbor_table();
 ParamTable phase_table();
+ParamTable lua_phase_table();
 
 }  // namespace rockdem

@@ -3,6 +3,7 @@
 //   detect → forces → boundaries → integrate
 // (recorders and stop conditions run around the step, at their own intervals; see phase.hpp).
 #include <array>
+#include <map>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -54,6 +55,8 @@ class Simulation {
   void rebuild_with_skin(double skin);
   // Every bond break of the run, stamped with the step it happened in.
   std::vector<BondEvent> events;
+  // Values a phase script records into series.csv (columns declared by the scenario).
+  std::map<std::string, double> user_values;
   void invalidate_neighbors() { force_rebuild_ = true; }
   double skin() const { return skin_; }
   double min_radius() const { return min_radius_; }

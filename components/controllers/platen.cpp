@@ -1,6 +1,8 @@
 // `platen`: walls moved toward the specimen at a constant velocity, given directly or as a strain rate of
 // the specimen (then shared between the moving walls).
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "components/controllers/wall_selection.hpp"
 #include "framework/errors.hpp"
@@ -29,7 +31,20 @@ class Platen final : public Controller {
     }
     for (int w : walls_) scene.walls[w].velocity = speed_ * scene.walls[w].inward;
   }
-  void apply(Scene&) override {}
+  void apply(Scene& scene) override {
+    if (changed_) {
+      for (int w : walls_) scene.walls[w].velocity = speed_ * scene.walls[w].inward;
+      changed_ = false;
+    }
+  }
+  bool set(const std::string& what, double value) override {
+    if (what != "velocity") return false;
+    if (!std::isfinite(value)) throw std::invalid_argument("platen velocity must be a finite number of m/s");
+    speed_ = value;
+    changed_ = true;
+    return true;
+  }
+  std::string kind() const override { return "platen"; }
   void end(Scene& scene) override {
     for (int w : walls_) scene.walls[w].velocity.setZero();
   }
@@ -48,6 +63,7 @@ class Platen final : public Controller {
   std::string where_;
   std::vector<int> walls_;
   double speed_ = 0;
+  bool changed_ = false;
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "components/controllers/wall_selection.hpp"
 #include "framework/measure.hpp"
@@ -46,6 +47,13 @@ class ServoWall final : public Controller {
     return err;
   }
   bool has_target() const override { return true; }
+  bool set(const std::string& what, double value) override {
+    if (what != "stress") return false;
+    if (!(value > 0) || !std::isfinite(value)) throw std::invalid_argument("servo stress must be > 0 Pa");
+    target_ = value;
+    return true;
+  }
+  std::string kind() const override { return "servo_wall"; }
 
   std::vector<std::string> wall_names() const override { return names_; }
   std::string describe() const override {

@@ -19,13 +19,15 @@ class Series final : public Recorder {
   void begin(const RunContext& ctx) override {
     if (ctx.run_dir.empty()) return;
     run_dir_ = ctx.run_dir;
-    csv_.open(ctx.run_dir + "/" + file_,
-              {"phase", "step", "time[s]", "axial_strain[-]", "lateral_strain[-]", "volumetric_strain[-]",
+    user_columns_ = ctx.user_columns;
+    std::vector<std::string> header = {"phase", "step", "time[s]", "axial_strain[-]", "lateral_strain[-]", "volumetric_strain[-]",
                "width[m]", "height[m]", "stress_left[Pa]", "stress_right[Pa]", "stress_bottom[Pa]",
                "stress_top[Pa]", "axial_stress[Pa]", "lateral_stress[Pa]", "deviatoric_stress[Pa]",
                "sxx_contacts[Pa]", "syy_contacts[Pa]", "sxy_contacts[Pa]", "contacts[-]", "wall_contacts[-]",
                "coordination[-]", "kinetic_energy[J]", "strain_energy[J]", "unbalanced_ratio[-]", "bonds_intact[-]",
-               "bonds_broken[-]", "released_energy[J]"});
+               "bonds_broken[-]", "released_energy[J]"};
+    header.insert(header.end(), user_columns_.begin(), user_columns_.end());
+    csv_.open(ctx.run_dir + "/" + file_, header);
     csv_.row() << std::setprecision(10);
   }
 
@@ -38,7 +40,12 @@ class Series final : public Recorder {
       << m.axial_stress << ',' << m.lateral_stress << ',' << m.deviator << ',' << m.sxx << ',' << m.syy << ','
       << m.sxy << ',' << m.contacts << ',' << m.wall_contacts << ',' << m.coordination << ','
       << m.kinetic_energy << ',' << m.strain_energy << ',' << m.unbalanced_ratio << ',' << m.bonds_intact << ','
-      << m.bonds_broken << ',' << m.released_energy << '\n';
+      << m.bonds_broken << ',' << m.released_energy;
+    for (const auto& c : user_columns_) {
+      o << ',';
+      if (auto it = sim.user_values.find(c); it != sim.user_values.end()) o << it->second;
+    }
+    o << '\n';
     if (plot_ && m.box) {
       if (curves_.empty() || curves_.back().phase != phase) curves_.push_back({phase, {}, {}, {}, {}});
       Curve& c = curves_.back();
@@ -82,6 +89,7 @@ class Series final : public Recorder {
   std::string file_;
   bool plot_;
   std::string run_dir_;
+  std::vector<std::string> user_columns_;
   CsvWriter csv_;
   std::vector<Curve> curves_;
 };

@@ -16,7 +16,7 @@ namespace {
 
 const char* usage =
     "usage:\n"
-    "  rockdem run SCENARIO [--out DIR] [--set key.path=value]... [--threads N] [--quiet]\n"
+    "  rockdem run SCENARIO [--out DIR] [--set key.path=value]... [--threads N] [--quiet] [--unsafe-lua]\n"
     "  rockdem check SCENARIO [--set key.path=value]...\n"
     "  rockdem contact TEST [--out DIR] [--set key.path=value]...   two-particle contact test\n"
     "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, contact_test\n"
@@ -26,7 +26,7 @@ struct Args {
   std::string command, scenario, out, kind;
   std::vector<std::string> sets;
   int threads = 1;
-  bool quiet = false, json = false;
+  bool quiet = false, json = false, unsafe_lua = false;
 };
 
 [[noreturn]] void bad_usage(const std::string& msg) {
@@ -56,6 +56,7 @@ Args parse_args(int argc, char** argv) {
       }
       if (a.threads < 1) bad_usage("--threads must be at least 1");
     } else if (s == "--quiet") a.quiet = true;
+    else if (s == "--unsafe-lua") a.unsafe_lua = true;
     else if (s == "--json") a.json = true;
     else if (s.starts_with("--")) bad_usage("unknown option " + s);
     else if (a.scenario.empty()) a.scenario = s;
@@ -108,7 +109,7 @@ std::string default_bench() { return std::string(ROCKDEM_SOURCE_DIR) + "/scenari
 
 int cmd_bench(const Args& a) {
   std::string path = a.scenario.empty() ? default_bench() : a.scenario;
-  Scenario sc = Scenario::build(ConfigTree::load_file(path, a.sets));
+  Scenario sc = Scenario::build(ConfigTree::load_file(path, a.sets, a.unsafe_lua), a.unsafe_lua);
   RunOptions opt;
   opt.quiet = a.json || a.quiet;
   opt.threads = a.threads;
@@ -161,7 +162,7 @@ int cmd_contact(const Args& a) {
 
 int cmd_run(const Args& a) {
   if (a.scenario.empty()) bad_usage("run needs a scenario file");
-  Scenario sc = Scenario::build(ConfigTree::load_file(a.scenario, a.sets));
+  Scenario sc = Scenario::build(ConfigTree::load_file(a.scenario, a.sets, a.unsafe_lua), a.unsafe_lua);
   RunOptions opt;
   opt.quiet = a.quiet;
   opt.threads = a.threads;
@@ -186,7 +187,7 @@ int main(int argc, char** argv) {
     if (a.command == "run") return cmd_run(a);
     if (a.command == "check") {
       if (a.scenario.empty()) bad_usage("check needs a scenario file");
-      Scenario::build(ConfigTree::load_file(a.scenario, a.sets));
+      Scenario::build(ConfigTree::load_file(a.scenario, a.sets, a.unsafe_lua), a.unsafe_lua);
       std::printf("%s: ok\n", a.scenario.c_str());
       return 0;
     }

@@ -19,6 +19,7 @@ class Motion final : public Controller {
   void end(Scene&) override {}
   void apply(Scene& s) override { set(s); }
   std::string describe() const override { return "test motion"; }
+  std::string kind() const override { return "test"; }
 };
 
 }  // namespace

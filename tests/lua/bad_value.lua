@@ -1,0 +1,3 @@
+function update(run)
+  run.set_servo_stress(-5)
+end

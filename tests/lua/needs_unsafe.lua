@@ -1,0 +1,3 @@
+function update(run)
+  run.log("HOME is " .. tostring(os.getenv("HOME")))
+end

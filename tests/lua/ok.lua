@@ -1,0 +1,1 @@
+function update(run) run.record("x[-]", run.phase_step()) end

@@ -1,0 +1,3 @@
+function update(run)
+  os.execute("touch /tmp/rockdem_escaped")
+end

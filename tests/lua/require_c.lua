@@ -1,0 +1,2 @@
+local socket = require("socket.core")
+function update(run) end

@@ -1,0 +1,3 @@
+function update(run)
+  if then
+end

@@ -1,0 +1,3 @@
+function update(run)
+  run.record("nope", 1)
+end

@@ -1,0 +1,111 @@
+// Lua: the example loading paths deliver what they promise, a Lua scenario equals its YAML twin, the
+// sandbox refuses escapes, and script errors stop the run with the script's file and line, exit status 2,
+// leaving what was recorded and a checkpoint.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "support.hpp"
+
+using namespace rockdem;
+
+namespace {
+const std::string root = std::string(ROCKDEM_TESTS_DIR) + "/..";
+}
+
+TEST_CASE("lua: cyclic loading unloads to the set stress within 1 % and reloads past each peak", "[lua][e2e]") {
+  std::string out = test::temp_dir("lua_cyclic");
+  auto r = test::run_cli("run " + root + "/scenarios/lua/cyclic_biaxial.yaml --quiet --out " + out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  test::Series s = test::read_series(out + "/series.csv");
+  std::vector<double> unload_minima, load_maxima;
+  int last = -1;
+  for (size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.rows[k][0] != "cycles" || s.rows[k][s.col("loading[-]")].empty()) continue;
+    int loading = int(s.num(k, "loading[-]"));
+    double stress = s.num(k, "axial_stress[Pa]");
+    if (loading != last) (loading ? load_maxima : unload_minima).push_back(stress);
+    auto& v = loading ? load_maxima : unload_minima;
+    v.back() = loading ? std::max(v.back(), stress) : std::min(v.back(), stress);
+    last = loading;
+  }
+  REQUIRE(unload_minima.size() == 3);
+  for (double m : unload_minima) CHECK(std::abs(m - 1.2e6) / 1.2e6 < 0.01);
+  REQUIRE(load_maxima.size() >= 3);
+  // Each reload passes the previous peak and reaches its target (within the 1 % a record interval allows).
+  for (size_t c = 0; c < 3; ++c) CHECK(load_maxima[c] >= 0.99 * (1.6e6 + 0.3e6 * double(c)));
+  for (size_t c = 1; c < 3; ++c) CHECK(load_maxima[c] > load_maxima[c - 1]);
+}
+
+TEST_CASE("lua: the constant-mean-stress path keeps p within 2 %", "[lua][e2e]") {
+  std::string out = test::temp_dir("lua_mean");
+  auto r = test::run_cli("run " + root + "/scenarios/lua/constant_mean_stress.yaml --quiet --out " + out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  test::Series s = test::read_series(out + "/series.csv");
+  size_t rows = 0;
+  double worst = 0, final_strain = 0;
+  for (size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.rows[k][0] != "shear" || s.num(k, "axial_strain[-]") < 0.002) continue;
+    ++rows;
+    const double p = 0.5 * (s.num(k, "axial_stress[Pa]") + s.num(k, "lateral_stress[Pa]"));
+    worst = std::max(worst, std::abs(p - 1e6) / 1e6);
+    final_strain = s.num(k, "axial_strain[-]");
+  }
+  INFO("worst deviation of p " << worst);
+  CHECK(rows > 100);
+  CHECK(worst < 0.02);
+  CHECK(final_strain >= 0.05);
+  // The path really is a stress path: the lateral stress fell as the axial stress rose.
+  CHECK(s.num(s.rows.size() - 1, "lateral_stress[Pa]") < 0.8e6);
+}
+
+TEST_CASE("lua: a Lua scenario and its YAML twin give identical results", "[lua][e2e]") {
+  const std::string small = " --set specimen.width=20mm --set specimen.height=40mm --set phases.1.stop.axial_strain=0.02 --quiet";
+  std::string a = test::temp_dir("twin_yaml"), b = test::temp_dir("twin_lua");
+  REQUIRE(test::run_cli("run " + root + "/scenarios/biaxial_granular.yaml" + small + " --out " + a).status == 0);
+  REQUIRE(test::run_cli("run " + root + "/scenarios/lua/biaxial_granular.lua" + small + " --out " + b).status == 0);
+  CHECK(test::read_text(a + "/series.csv") == test::read_text(b + "/series.csv"));
+  CHECK(test::run_cli("check " + root + "/scenarios/lua/biaxial_confinements.lua").status == 0);
+}
+
+TEST_CASE("lua: the sandbox refuses escapes, and script errors name the script's file and line", "[lua][cli]") {
+  const std::string dir = std::string(ROCKDEM_TESTS_DIR) + "/lua";
+  struct Case {
+    const char* script;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {"os_execute.lua", "os_execute.lua:2:"},   {"io_open.lua", "io_open.lua:2:"},
+      {"require_c.lua", "module 'socket.core' not found"}, {"bytecode.lua", "binary chunk"},
+      {"debug_library.lua", "debug_library.lua:2:"}, {"runtime_error.lua", "runtime_error.lua:2: boom at step 50"},
+      {"bad_value.lua", "bad_value.lua:2: run.set_servo_stress: servo stress must be > 0 Pa"},
+      {"wrong_unit.lua", "wrong_unit.lua:2: run.set_platen_velocity: '3 MPa' has dimension Pa, expected m/s"},
+      {"undeclared_column.lua", "undeclared_column.lua:2: run.record: column 'nope' is not declared"},
+      {"needs_unsafe.lua", "needs_unsafe.lua:2:"},
+  };
+  for (const Case& c : cases) {
+    std::string out = test::temp_dir(std::string("sandbox_") + c.script);
+    auto r = test::run_cli("run " + dir + "/sandbox.yaml --quiet --out " + out + " --set phases.0.lua.script=" + c.script);
+    INFO(c.script << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Contains(c.expect));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    // What was recorded so far, and the state to continue from, are in the folder.
+    CHECK(std::filesystem::exists(out + "/series.csv"));
+    CHECK(std::filesystem::exists(out + "/run.h5"));
+  }
+  CHECK_FALSE(std::filesystem::exists("/tmp/rockdem_escaped"));
+  // A syntax error is found by check, before anything runs.
+  auto syntax = test::run_cli("check " + dir + "/sandbox.yaml --set phases.0.lua.script=syntax_error.lua");
+  CHECK(syntax.status == 2);
+  CHECK_THAT(syntax.output, Catch::Contains("syntax_error.lua:2:"));
+  // --unsafe-lua opens the standard library.
+  std::string out = test::temp_dir("sandbox_unsafe");
+  auto unsafe = test::run_cli("run " + dir + "/sandbox.yaml --quiet --unsafe-lua --out " + out + " --set phases.0.lua.script=needs_unsafe.lua");
+  INFO(unsafe.output);
+  CHECK(unsafe.status == 0);
+  CHECK_THAT(test::read_text(out + "/log.txt"), Catch::Contains("lua: HOME is"));
+  auto ok = test::run_cli("run " + dir + "/sandbox.yaml --quiet --out " + test::temp_dir("sandbox_ok"));
+  CHECK(ok.status == 0);
+}
