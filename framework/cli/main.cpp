@@ -86,6 +86,7 @@ int cmd_list(const std::string& kind) {
     print_table("neighbor", "", neighbor_table());
     print_table("phase", "", phase_table());
     print_table("phase.stop", "", StopRule::table());
+    print_table("phase.lua", "a Lua script driving the phase", lua_phase_table());
   }
   auto list = [&](const char* k, const auto& reg, const char* selector) {
     if (!want(k)) return;

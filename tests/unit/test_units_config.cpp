@@ -100,7 +100,7 @@ TEST_CASE("docs: the README's table names every registered component", "[docs]")
   check(c.recorders);
 }
 
-TEST_CASE("docs: the parameter pages are what rockdem list prints", "[docs]") {
+TEST_CASE("docs: the parameter pages are what rockdem list prints (regenerate with .ci/docs)", "[docs]") {
   const std::string root = std::string(ROCKDEM_TESTS_DIR) + "/..";
   auto body = [](const std::string& text) { return text.substr(text.find("\n### ") + 1); };
   CHECK(body(test::read_text(root + "/contact_laws/PARAMETERS.md")) == test::run_cli("list contact_law").output);
