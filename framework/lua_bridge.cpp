@@ -365,14 +365,25 @@ class LuaPhaseScript final : public PhaseScript {
     });
     // run.args: the phase's values, quantities converted to SI.
     lua_newtable(L_);
+    auto push_scalar = [&](const std::string& text) {
+      bool has_unit = false;
+      try {
+        lua_pushnumber(L_, units::parse(text, has_unit).value);
+      } catch (const std::invalid_argument&) {
+        lua_pushstring(L_, text.c_str());
+      }
+    };
     if (spec_.args.IsMap())
       for (const auto& kv : spec_.args) {
-        const std::string key = kv.first.as<std::string>(), text = kv.second.Scalar();
-        bool has_unit = false;
-        try {
-          lua_pushnumber(L_, units::parse(text, has_unit).value);
-        } catch (const std::invalid_argument&) {
-          lua_pushstring(L_, text.c_str());
+        const std::string key = kv.first.as<std::string>();
+        if (kv.second.IsSequence()) {  // a list of values: a Lua array
+          lua_newtable(L_);
+          for (size_t k = 0; k < kv.second.size(); ++k) {
+            push_scalar(kv.second[k].Scalar());
+            lua_seti(L_, -2, lua_Integer(k + 1));
+          }
+        } else {
+          push_scalar(kv.second.Scalar());
         }
         lua_setfield(L_, -2, key.c_str());
       }

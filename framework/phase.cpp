@@ -1,6 +1,7 @@
 #include "framework/phase.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -72,11 +73,14 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
     for (Recorder* r : hooks.recorders) record_now = record_now || n % r->interval() == 0;
     const bool check_now = n % stop.check_every == 0;
     const bool script_now = phase.script && n % phase.script->every() == 0;
+    const auto t_script = std::chrono::steady_clock::now();
     if (record_now || script_now || (check_now && needs_measures)) m = measure(sim, ref);
     bool script_done = false;
     if (script_now) {
       peak = std::max(peak, m.deviator);
       script_done = phase.script->update(sim, controllers, m, peak);
+      // What scripting costs: its call and the measurements it needed (unless a recorder needed them too).
+      sim.script_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_script).count();
     }
     if (record_now)
       for (Recorder* r : hooks.recorders)

@@ -361,6 +361,7 @@ RunResult Scenario::run(const RunOptions& opt) {
   result.final = measure(sim, StrainReference{});
   result.contacts = result.final.contacts;
   result.stages = sim.stage_times();
+  result.script_seconds = sim.script_seconds;
   std::ostringstream os;
   os << "done: " << result.phase_steps << " steps in " << result.phase_seconds << " s; stage times:";
   for (const auto& st : result.stages) os << " " << st.name << " " << st.seconds << " s;";

@@ -24,7 +24,8 @@ struct RunResult {
   size_t particles = 0, contacts = 0;
   std::vector<PhaseOutcome> phases;
   std::array<StageTime, 4> stages{};
-  uint64_t pair_steps = 0;  // candidate pairs evaluated during the phases, summed over steps
+  uint64_t pair_steps = 0;
+  double script_seconds = 0;  // candidate pairs evaluated during the phases, summed over steps
   Measures final;  // measurements of the final state (for comparing a benchmark's physics with a peer's)
 };
 

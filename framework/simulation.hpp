@@ -57,6 +57,7 @@ class Simulation {
   std::vector<BondEvent> events;
   // Values a phase script records into series.csv (columns declared by the scenario).
   std::map<std::string, double> user_values;
+  double script_seconds = 0;  // wall time of phase scripts (and the measurements they asked for)
   void invalidate_neighbors() { force_rebuild_ = true; }
   double skin() const { return skin_; }
   double min_radius() const { return min_radius_; }

@@ -124,6 +124,7 @@ int cmd_bench(const Args& a) {
                 sc.name().c_str(), r.particles, r.contacts, (unsigned long long)r.phase_steps, r.phase_seconds, us,
                 ns_contact, a.threads);
     for (const auto& st : r.stages) std::printf(", \"seconds_%s\": %.6f", st.name, st.seconds);
+    std::printf(", \"seconds_script\": %.6f", r.script_seconds);
     std::printf(", \"kinetic_energy\": %.9g, \"coordination\": %.6f, \"bonds_intact\": %zu, \"bonds_broken\": %zu}\n",
                 r.final.kinetic_energy, r.final.coordination, r.final.bonds_intact, r.final.bonds_broken);
   } else {
@@ -133,6 +134,8 @@ int cmd_bench(const Args& a) {
                 ns_contact, a.threads);
     for (const auto& st : r.stages)
       std::printf("  stage %-12s %.3f s (%.1f %%)\n", st.name, st.seconds, 100 * st.seconds / r.phase_seconds);
+    if (r.script_seconds > 0)
+      std::printf("  scripts            %.3f s (%.2f %%)\n", r.script_seconds, 100 * r.script_seconds / r.phase_seconds);
     // The physics of the final state, so a speed figure can be checked against the peer's result.
     std::printf("kinetic energy      %.6g J\ncoordination        %.4f (particle and wall contacts per particle)\n",
                 r.final.kinetic_energy, r.final.coordination);

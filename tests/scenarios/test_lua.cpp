@@ -109,3 +109,58 @@ TEST_CASE("lua: the sandbox refuses escapes, and script errors name the script's
   auto ok = test::run_cli("run " + dir + "/sandbox.yaml --quiet --out " + test::temp_dir("sandbox_ok"));
   CHECK(ok.status == 0);
 }
+
+TEST_CASE("lua: loading to a fraction of an earlier peak, then holding it within 1 %", "[lua][e2e]") {
+  std::string out = test::temp_dir("lua_hold");
+  auto r = test::run_cli("run " + root + "/scenarios/lua/hold_fraction_of_peak.yaml --quiet --out " + out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  test::Series s = test::read_series(out + "/series.csv");
+  const double target = 0.8 * 2.33e6;
+  size_t held = 0;
+  double worst = 0;
+  uint64_t first_hold = 0;
+  for (size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.rows[k][0] != "load_and_hold" || s.rows[k][s.col("holding[-]")] != "1") continue;
+    const uint64_t step = uint64_t(s.num(k, "step"));
+    if (!first_hold) first_hold = step;
+    if (step < first_hold + 1000) continue;  // the hold settles in
+    ++held;
+    worst = std::max(worst, std::abs(s.num(k, "axial_stress[Pa]") - target) / target);
+  }
+  INFO("worst deviation while holding " << worst);
+  CHECK(held > 300);
+  CHECK(worst < 0.01);
+}
+
+TEST_CASE("lua: a multi-stage test steps the confining stress up between shear stages", "[lua][e2e]") {
+  std::string out = test::temp_dir("lua_multistage");
+  auto r = test::run_cli("run " + root + "/scenarios/lua/multistage_biaxial.yaml --quiet --out " + out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  test::Series s = test::read_series(out + "/series.csv");
+  const double targets[3] = {0.5e6, 1e6, 2e6};
+  double peak[3] = {0, 0, 0}, worst[3] = {0, 0, 0};
+  uint64_t stage_start[3] = {0, 0, 0};
+  size_t rows[3] = {0, 0, 0};
+  for (size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.rows[k][0] != "stages" || s.rows[k][s.col("stage[-]")].empty()) continue;
+    const int st = int(s.num(k, "stage[-]")) - 1;
+    REQUIRE(st >= 0);
+    REQUIRE(st < 3);
+    const uint64_t step = uint64_t(s.num(k, "step"));
+    if (!stage_start[st]) stage_start[st] = step;
+    peak[st] = std::max(peak[st], s.num(k, "deviatoric_stress[Pa]"));
+    if (step < stage_start[st] + 3000) continue;  // the side walls move to the new stress
+    ++rows[st];
+    worst[st] = std::max(worst[st], std::abs(s.num(k, "lateral_stress[Pa]") - targets[st]) / targets[st]);
+  }
+  for (int st = 0; st < 3; ++st) {
+    INFO("stage " << st + 1 << ": " << rows[st] << " rows, worst confinement error " << worst[st] << ", peak q " << peak[st]);
+    CHECK(rows[st] > 20);
+    CHECK(worst[st] < 0.02);
+  }
+  // A frictional material is stronger under more confinement.
+  CHECK(peak[1] > peak[0]);
+  CHECK(peak[2] > peak[1]);
+}
