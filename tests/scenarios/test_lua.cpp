@@ -164,3 +164,16 @@ TEST_CASE("lua: a multi-stage test steps the confining stress up between shear s
   CHECK(peak[1] > peak[0]);
   CHECK(peak[2] > peak[1]);
 }
+
+TEST_CASE("lua: a Lua scenario's errors are bad input with the file, line or key", "[lua][cli]") {
+  const std::string dir = std::string(ROCKDEM_TESTS_DIR) + "/lua";
+  auto runtime = test::run_cli("check " + dir + "/bad_scenario.lua");
+  CHECK(runtime.status == 2);
+  CHECK_THAT(runtime.output, Catch::Contains("bad_scenario.lua:2:"));
+  auto key = test::run_cli("check " + dir + "/unknown_key_scenario.lua");
+  CHECK(key.status == 2);
+  CHECK_THAT(key.output, Catch::Contains("unknown_key_scenario.lua: contact_law.fricton: unknown key"));
+  auto table = test::run_cli("check " + dir + "/not_a_table.lua");
+  CHECK(table.status == 2);
+  CHECK_THAT(table.output, Catch::Contains("must return a table"));
+}

@@ -1,0 +1,3 @@
+local size = 4
+local broken = nil + 1
+return {}
