@@ -208,24 +208,36 @@ class ContactForces final : public ContactModel {
     const bool grouped = !group_masks_.empty();
     for (size_t c = 0; c < nc; ++c) {
       const uint32_t i = fi[c], j = fj[c];
-      Vec2 n;
-      ContactKinematics k;
-      if (!detail::particle_pair_kinematics(p, i, j, dt, n, k)) {
-        if (!Law::acts_apart(st[c])) {
-          Law::separate(st[c]);
-          continue;
-        }
-        fill_apart(p, i, j, dt, n, k);
-      }
-      const ContactForce f = Law::force(k, st[c], grouped ? params_of(c) : base);
-      if constexpr (Law::breaks)
-        if (f.broke != BreakMode::none) events_.push_back(event(p, i, j, n, k, f));
-      const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
+      Vec2 fj_vec;
+      double ti, tj;
+      if (!evaluate(p, i, j, st[c], grouped ? params_of(c) : base, dt, events_, fj_vec, ti, tj)) continue;
       force[j] += fj_vec;
       force[i] -= fj_vec;
-      torque[i] += -k.ri * f.fs - f.moment;
-      torque[j] += -k.rj * f.fs + f.moment;
+      torque[i] += ti;
+      torque[j] += tj;
     }
+  }
+
+  // One contact, the same for both passes: false when the pair does not interact; otherwise the force on j
+  // and the torques on i and j. A bond break is appended to `events`.
+  static bool evaluate(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, double dt,
+                       std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
+    Vec2 n;
+    ContactKinematics k;
+    if (!detail::particle_pair_kinematics(p, i, j, dt, n, k)) {
+      if (!Law::acts_apart(st)) {
+        Law::separate(st);
+        return false;
+      }
+      fill_apart(p, i, j, dt, n, k);
+    }
+    const ContactForce f = Law::force(k, st, pp);
+    if constexpr (Law::breaks)
+      if (f.broke != BreakMode::none) events.push_back(event(p, i, j, n, k, f));
+    fj_vec = f.fn * n + f.fs * perp(n);
+    ti = -k.ri * f.fs - f.moment;
+    tj = -k.rj * f.fs + f.moment;
+    return true;
   }
 
   // Contacts are split into one contiguous chunk per thread, each run like the serial pass. A particle is
@@ -251,20 +263,9 @@ class ContactForces final : public ContactModel {
         slots.clear();
         for (size_t c = chunk_start_[size_t(t)]; c < chunk_start_[size_t(t) + 1]; ++c) {
           const uint32_t i = fi[c], j = fj[c];
-          Vec2 n;
-          ContactKinematics k;
-          if (!detail::particle_pair_kinematics(p, i, j, dt, n, k)) {
-            if (!Law::acts_apart(st[c])) {
-              Law::separate(st[c]);
-              continue;
-            }
-            fill_apart(p, i, j, dt, n, k);
-          }
-          const ContactForce f = Law::force(k, st[c], grouped ? params_of(c) : base);
-          if constexpr (Law::breaks)
-            if (f.broke != BreakMode::none) chunk_events.push_back(event(p, i, j, n, k, f));
-          const Vec2 fj_vec = f.fn * n + f.fs * perp(n);
-          const double ti = -k.ri * f.fs - f.moment, tj = -k.rj * f.fs + f.moment;
+          Vec2 fj_vec;
+          double ti, tj;
+          if (!evaluate(p, i, j, st[c], grouped ? params_of(c) : base, dt, chunk_events, fj_vec, ti, tj)) continue;
           if (owner[j] == t) {
             force[j] += fj_vec;
             torque[j] += tj;

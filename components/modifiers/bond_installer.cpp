@@ -3,6 +3,7 @@
 // scatter is drawn here, in contact order, from the run's seed.
 #include <sstream>
 
+#include "components/region.hpp"
 #include "framework/errors.hpp"
 #include "framework/registry.hpp"
 
@@ -36,10 +37,7 @@ void register_bond_installer(Catalog& c) {
   ParamTable t;
   t.number("gap", units::length, "bond pairs whose gap is below this (0: touching or overlapping pairs)").def(0.0).min(0);
   t.string_list("groups", "bond only pairs whose two particles are in one of these groups").optional();
-  t.number("x_min", units::length, "region: bond only pairs with both centres inside").optional();
-  t.number("x_max", units::length, "region right edge").optional();
-  t.number("y_min", units::length, "region bottom edge").optional();
-  t.number("y_max", units::length, "region top edge").optional();
+  add_region_params(t, "region: bond only pairs with both centres inside;");
   c.modifiers.add({"bond_installer", "bonds pairs within a gap tolerance, optionally inside a region", t,
                    [](const Params& p, const BuildContext& ctx) -> std::unique_ptr<Modifier> {
                      BondSelection sel;
@@ -48,14 +46,10 @@ void register_bond_installer(Catalog& c) {
                      if (sel.gap == 0) sel.gap = 1e-12;
                      if (p.has("groups"))
                        for (const auto& g : p.list("groups")) sel.groups |= ctx.group_bit(g, p.node("groups"));
-                     const char* keys[4] = {"x_min", "x_max", "y_min", "y_max"};
-                     int given = 0;
-                     for (const char* k : keys) given += p.has(k);
-                     if (given != 0 && given != 4) p.block().fail("a region needs all of x_min, x_max, y_min, y_max");
-                     if (given == 4) {
+                     if (const std::optional<Region> r = read_region(p)) {
                        sel.region = true;
-                       sel.lo = Vec2(p.num("x_min"), p.num("y_min"));
-                       sel.hi = Vec2(p.num("x_max"), p.num("y_max"));
+                       sel.lo = r->lo;
+                       sel.hi = r->hi;
                      }
                      // Its own stream of the run's seed, so adding scatter does not change other draws.
                      return std::make_unique<BondInstaller>(sel, ctx.seed * 1000003ull + 17);
