@@ -178,3 +178,20 @@ TEST_CASE("restart: bonds partly broken, saved, loaded and continued — identic
   // The event streams agree: the loaded run continued the saved list.
   CHECK(test::read_text(full + "/events.csv") == test::read_text(resumed + "/events.csv"));
 }
+
+TEST_CASE("determinism: a bonded run breaks the same bonds in the same order on 1 and 2 threads", "[e2e][threads][bonds]") {
+  const std::string bench = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/bench/bonded_10k.yaml";
+  std::vector<std::string> events, series;
+  for (int threads : {1, 2}) {
+    std::string out = test::temp_dir("bonded_threads_" + std::to_string(threads));
+    auto r = test::run_cli("run " + bench + " --set phases.0.stop.steps=3000 --threads " + std::to_string(threads) +
+                           " --quiet --out " + out);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    events.push_back(test::read_text(out + "/events.csv"));
+    series.push_back(test::read_text(out + "/series.csv"));
+  }
+  CHECK(std::count(events[0].begin(), events[0].end(), '\n') > 10);  // bonds did break
+  CHECK(events[0] == events[1]);
+  CHECK(series[0] == series[1]);
+}
