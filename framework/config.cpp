@@ -189,7 +189,8 @@ ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std:
         YAML::Node next = cur[idx];
         cur.reset(next);
       } else {
-        if (!cur.IsMap() && !cur.IsNull()) throw ConfigError(path + ": --set " + s + ": '" + walked + "' is not a map");
+        if (cur.IsDefined() && !cur.IsMap() && !cur.IsNull())
+          throw ConfigError(path + ": --set " + s + ": '" + walked + "' is not a map");
         if (last) {
           cur[part] = value;
           break;

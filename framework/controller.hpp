@@ -12,6 +12,8 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual void begin(Scene& scene) = 0;  // at the start of the phase
+  // When a phase continues from a checkpoint: take up the state the walls were saved with.
+  virtual void resume(Scene& scene) { begin(scene); }
   virtual void apply(Scene& scene) = 0;  // every step
   virtual void end(Scene& scene) = 0;    // at the end of the phase (walls stop)
   // Largest relative deviation from a stress target, for stop conditions; 0 for controllers without one.

@@ -16,6 +16,16 @@ class CsvWriter {
     for (size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
     out_ << '\n';
   }
+  // Continues a file a checkpoint left: everything after `bytes` (rows past the checkpoint) is dropped.
+  void reopen(const std::string& path, uint64_t bytes) {
+    path_ = path;
+    std::filesystem::resize_file(path + ".part", bytes);
+    out_.open(path + ".part", std::ios::app);
+  }
+  uint64_t bytes() {
+    out_.flush();
+    return uint64_t(out_.tellp());
+  }
   bool is_open() const { return out_.is_open(); }
   std::ofstream& row() { return out_; }
   void finish() {

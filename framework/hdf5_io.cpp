@@ -155,7 +155,7 @@ ContactStateBlock read_contacts(const H5File& f, const std::string& g) {
 
 }  // namespace
 
-void save_state(const std::string& path, const Simulation& sim) {
+void save_state(const std::string& path, const Simulation& sim, const std::map<std::string, double>& progress) {
   const std::string tmp = path + ".part";
   try {
     {
@@ -231,6 +231,15 @@ void save_state(const std::string& path, const Simulation& sim) {
         f.write("events/shear_force", fs.data(), ev.size());
         f.write("events/moment", mom.data(), ev.size());
         f.write("events/released_energy", energy.data(), ev.size());
+      }
+      if (!progress.empty()) {
+        f.group("progress");
+        std::string keys;
+        for (const auto& [k, v] : progress) {
+          f.attr("progress", k, v);
+          keys += (keys.empty() ? "" : "\n") + k;
+        }
+        f.attr("progress", "keys", keys);
       }
       write_contacts(f, "contacts", sim.contacts->save(false));
       write_contacts(f, "wall_contacts", sim.contacts->save(true));
@@ -338,6 +347,18 @@ std::vector<std::string> read_wall_names(const std::string& path) {
     return split(f.attr_string("walls", "names"));
   } catch (const H5Error& e) {
     throw ConfigError(path + ": not a readable rockdem state file: " + e.what());
+  }
+}
+
+std::map<std::string, double> read_progress(const std::string& path) {
+  try {
+    H5File f(path, false);
+    std::map<std::string, double> out;
+    if (!f.exists("progress")) return out;
+    for (const auto& k : split(f.attr_string("progress", "keys"))) out[k] = f.attr_double("progress", k);
+    return out;
+  } catch (const H5Error& e) {
+    throw ConfigError(path + ": not a readable rockdem checkpoint: " + e.what());
   }
 }
 

@@ -8,7 +8,7 @@ namespace rockdem {
 // so that a killed run still leaves what happened.
 class Logger {
  public:
-  void open(const std::string& path) { file_.open(path); }
+  void open(const std::string& path, bool append = false) { file_.open(path, append ? std::ios::app : std::ios::trunc); }
   void set_echo(bool echo) { echo_ = echo; }
   void line(const std::string& text);
   void warn(const std::string& text) { line("warning: " + text); }

@@ -1,5 +1,7 @@
 #include "framework/phase.hpp"
 
+#include "framework/errors.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,19 +38,27 @@ StopRule StopRule::parse(const ConfigNode& node, bool scripted) {
   return r;
 }
 
-PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
+PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, const PhaseProgress* resume) {
   Scene& scene = sim.scene;
   std::vector<Controller*> controllers;
   for (auto& c : phase.controllers) controllers.push_back(c.get());
   const double saved_damping = scene.local_damping;
   if (phase.local_damping) scene.local_damping = *phase.local_damping;
 
-  sim.begin_phase();
-  for (auto& mod : phase.modifiers) mod->apply(sim);
-  for (Controller* c : controllers) c->begin(scene);
-  const StrainReference ref = StrainReference::of(scene);
-  const uint64_t start_step = scene.step;
-  const double start_time = scene.time;
+  if (resume && phase.script)
+    throw ConfigError("phase " + phase.name + ": a phase driven by a Lua script cannot be resumed from a checkpoint "
+                      "(the script's state is not saved); rerun the scenario");
+  if (!resume) {
+    sim.begin_phase();
+    for (auto& mod : phase.modifiers) mod->apply(sim);
+    for (Controller* c : controllers) c->begin(scene);
+  } else {
+    sim.invalidate_neighbors();  // the saved time step stays; only the candidate lists are rebuilt
+    for (Controller* c : controllers) c->resume(scene);
+  }
+  const StrainReference ref = resume ? resume->ref : StrainReference::of(scene);
+  const uint64_t start_step = resume ? resume->start_step : scene.step;
+  const double start_time = resume ? resume->start_time : scene.time;
   {
     std::ostringstream os;
     os << "phase " << phase.name << ": dt = " << scene.dt << " s, local damping " << scene.local_damping;
@@ -60,11 +70,12 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
 
   const StopRule& stop = phase.stop;
   const bool needs_measures = stop.axial_strain || stop.peak_drop || stop.equilibrium;
-  double peak = -1e300;
+  double peak = resume ? resume->peak : -1e300;
   double measured_fraction = -1, first_ratio = -1;  // progress estimates from the last check
   PhaseOutcome out;
   Measures m = measure(sim, ref);
-  for (Recorder* r : hooks.recorders) r->record(sim, phase.name, m);
+  if (!resume)
+    for (Recorder* r : hooks.recorders) r->record(sim, phase.name, m);
 
   while (true) {
     sim.step(controllers);
@@ -122,6 +133,8 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks) {
       out.reached_limit = true;
     }
     if (hooks.progress && (n & 255) == 0) hooks.progress->update(n, std::clamp(fraction, -1.0, 1.0));
+    if (hooks.checkpoint && hooks.checkpoint_every && n % hooks.checkpoint_every == 0 && reason.empty())
+      hooks.checkpoint(phase, PhaseProgress{start_step, start_time, ref, peak});
     if (!reason.empty()) {
       out.steps = n;
       out.reason = reason;

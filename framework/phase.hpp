@@ -58,12 +58,24 @@ struct PhaseOutcome {
   Measures last;
 };
 
+// Where a phase stands: what a checkpoint stores so that a resumed phase continues exactly.
+struct PhaseProgress {
+  uint64_t start_step = 0;
+  double start_time = 0;
+  StrainReference ref;
+  double peak = -1e300;
+};
+
 struct PhaseHooks {
   std::vector<Recorder*> recorders;
   Progress* progress = nullptr;
   std::function<void(const Phase&)> after;  // e.g. save the specimen
+  uint64_t checkpoint_every = 0;            // steps; 0: no checkpoints
+  std::function<void(const Phase&, const PhaseProgress&)> checkpoint;
 };
 
-PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks);
+// Runs a phase from its start, or — given `resume` — continues it from a checkpoint: modifiers and the
+// time step are not redone, controllers take up their saved state.
+PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, const PhaseProgress* resume = nullptr);
 
 }  // namespace rockdem

@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@ namespace rockdem {
 struct RunContext {
   std::string run_dir;                    // empty: nothing is written (bench, check)
   std::vector<std::string> user_columns;  // recorded by phase scripts
+  std::map<std::string, uint64_t> resume_bytes;  // resuming: bytes of each recorder's file at the checkpoint
 };
 
 // A recorder writes something every `interval()` steps; files go to the run folder under a temporary name
@@ -20,6 +22,9 @@ class Recorder {
   virtual void begin(const RunContext& ctx) = 0;
   virtual void record(const Simulation& sim, const std::string& phase, const Measures& m) = 0;
   virtual void finish(const Simulation& sim) = 0;
+  // For checkpoints: the file it streams to and how much of it is written (0, "": nothing streamed).
+  virtual std::string stream_name() const { return ""; }
+  virtual uint64_t stream_bytes() { return 0; }
 };
 
 }  // namespace rockdem

@@ -34,6 +34,14 @@ ParamTable scenario_table() {
   t.block("specimen", "how the specimen is made: packer and its parameters");
   t.block_list("recorders", "what is recorded (default: a series every 200 steps; events are added for a bond law)").optional();
   t.block_list("phases", "the sequence of phases");
+  t.block("checkpoint", "checkpoints for `rockdem resume`: {every: steps} (0: none)").optional();
+  t.string("scenario_folder", "folder the scenario's relative file names refer to (written by resolved configurations)").optional();
+  return t;
+}
+
+ParamTable checkpoint_table() {
+  ParamTable t;
+  t.integer("every", "steps between checkpoints (checkpoint.h5 in the run folder; 0: none)").def(int64_t(100000)).min(0);
   return t;
 }
 
@@ -121,7 +129,9 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
   sc.name_ = top.has("name") ? top.str("name") : file_stem(root.source().file);
   sc.ctx_.seed = uint64_t(top.integer("seed"));
   sc.ctx_.thickness = top.num("thickness");
-  sc.ctx_.scenario_dir = std::filesystem::path(root.source().file).parent_path().string();
+  sc.ctx_.scenario_dir = top.has("scenario_folder") ? top.str("scenario_folder")
+                                                    : std::filesystem::path(root.source().file).parent_path().string();
+  sc.checkpoint_every_ = uint64_t(checkpoint_table().read(root.child("checkpoint")).integer("every"));
 
   Params mat = material_table().read(root.child("material"));
   sc.ctx_.material.density = mat.num("density");
@@ -285,22 +295,38 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
 std::string Scenario::resolved_yaml() const {
   YAML::Node out = YAML::Clone(root_.yaml());
   out["rockdem_version"] = std::string(ROCKDEM_VERSION);
+  // So that the resolved file, read from the run folder, still finds the scenario's files.
+  std::error_code ec;
+  out["scenario_folder"] = std::filesystem::absolute(ctx_.scenario_dir.empty() ? "." : ctx_.scenario_dir, ec).lexically_normal().string();
   YAML::Emitter em;
   em << out;
   return std::string("# resolved by rockdem ") + ROCKDEM_VERSION + ": every default filled in; run it to reproduce\n" +
          em.c_str() + "\n";
 }
 
-RunResult Scenario::run(const RunOptions& opt) {
+RunResult Scenario::run(const RunOptions& opt) { return run_from(opt, false); }
+
+RunResult Scenario::resume(const RunOptions& opt) { return run_from(opt, true); }
+
+RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
   Simulation& sim = *sim_;
   RunResult result;
   RunContext rc;
   rc.user_columns = user_columns_;
+  std::map<std::string, double> saved;
+  const std::string checkpoint = opt.out_dir + "/checkpoint.h5";
+  if (resuming) {
+    if (!std::filesystem::is_regular_file(checkpoint))
+      throw ConfigError(checkpoint + ": no checkpoint to resume from (the run finished, or never reached one)");
+    saved = read_progress(checkpoint);
+    for (const auto& [k, v] : saved)
+      if (k.starts_with("bytes:")) rc.resume_bytes[k.substr(6)] = uint64_t(v);
+  }
   if (!opt.out_dir.empty()) {
     rc.run_dir = opt.out_dir;
     std::filesystem::create_directories(rc.run_dir);
-    sim.log.open(rc.run_dir + "/log.txt");
-    write_whole(rc.run_dir + "/config.resolved.yaml", resolved_yaml());
+    sim.log.open(rc.run_dir + "/log.txt", resuming);
+    if (!resuming) write_whole(rc.run_dir + "/config.resolved.yaml", resolved_yaml());
   }
   result.run_dir = rc.run_dir;
   sim.log.line("rockdem " + std::string(ROCKDEM_VERSION) + ": scenario " + name_ + " (" + root_.source().file +
@@ -315,12 +341,27 @@ RunResult Scenario::run(const RunOptions& opt) {
     if (!rc.run_dir.empty()) save_state(rc.run_dir + "/run.h5", sim);
   };
   try {
-    if (packing_contacts_ && !packer_->runs_dynamics()) {
+    size_t first_phase = 0;
+    PhaseProgress resume_at;
+    if (resuming) {
+      std::string note;
+      load_state(checkpoint, sim, note);
+      first_phase = size_t(saved.at("phase"));
+      resume_at.start_step = uint64_t(saved.at("start_step"));
+      resume_at.start_time = saved.at("start_time");
+      resume_at.ref.width = saved.at("ref_width");
+      resume_at.ref.height = saved.at("ref_height");
+      resume_at.ref.valid = saved.at("ref_valid") != 0;
+      resume_at.peak = saved.at("peak");
+      sim.log.line("resumed from checkpoint.h5 at step " + std::to_string(sim.scene.step) + ", phase " +
+                   phases_.at(first_phase).name);
+      packing_contacts_.reset();
+    } else if (packing_contacts_ && !packer_->runs_dynamics()) {
       sim.log.line("packing_contact_law ignored: the packer '" + packer_->describe() + "' does not move particles");
       packing_contacts_.reset();
     }
     if (packing_contacts_) std::swap(sim.contacts, packing_contacts_);
-    packer_->pack(sim, ctx_, &progress);
+    if (!resuming) packer_->pack(sim, ctx_, &progress);
     if (packing_contacts_) {
       // The specimen's own law starts from fresh contact state; the next phase start rebuilds it.
       std::swap(sim.contacts, packing_contacts_);
@@ -341,9 +382,20 @@ RunResult Scenario::run(const RunOptions& opt) {
         sim.log.line("phase " + ph.name + ": specimen saved to " + ph.save_specimen);
       }
     };
+    hooks.checkpoint_every = rc.run_dir.empty() ? 0 : checkpoint_every_;
+    hooks.checkpoint = [&](const Phase& ph, const PhaseProgress& pr) {
+      std::map<std::string, double> progress_attrs{
+          {"phase", double(&ph - phases_.data())}, {"start_step", double(pr.start_step)}, {"start_time", pr.start_time},
+          {"ref_width", pr.ref.width}, {"ref_height", pr.ref.height}, {"ref_valid", pr.ref.valid ? 1.0 : 0.0},
+          {"peak", pr.peak}};
+      for (auto& r : recorders_)
+        if (!r->stream_name().empty()) progress_attrs["bytes:" + r->stream_name()] = double(r->stream_bytes());
+      save_state(checkpoint, sim, progress_attrs);
+    };
     const uint64_t step0 = sim.scene.step, pairs0 = sim.contacts->pair_steps();
     auto t0 = std::chrono::steady_clock::now();
-    for (Phase& ph : phases_) result.phases.push_back(run_phase(sim, ph, hooks));
+    for (size_t k = first_phase; k < phases_.size(); ++k)
+      result.phases.push_back(run_phase(sim, phases_[k], hooks, resuming && k == first_phase ? &resume_at : nullptr));
     result.phase_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.phase_steps = sim.scene.step - step0;
     result.pair_steps = sim.contacts->pair_steps() - pairs0;
@@ -368,6 +420,8 @@ RunResult Scenario::run(const RunOptions& opt) {
   os << " neighbour builds " << sim.neighbors.builds();
   sim.log.line(os.str());
   finish_outputs();
+  // The run is complete: run.h5 holds its end, a checkpoint would only invite resuming a finished run.
+  if (!rc.run_dir.empty()) std::filesystem::remove(checkpoint);
   return result;
 }
 

@@ -34,6 +34,8 @@ class Scenario {
   static Scenario build(ConfigNode root, bool unsafe_lua = false);
   std::string resolved_yaml() const;
   RunResult run(const RunOptions& options);  // throws SimulationError on failure, after saving what it has
+  // Continues the run in options.out_dir from its checkpoint.h5, to the same result as an uninterrupted run.
+  RunResult resume(const RunOptions& options);
 
   const std::string& name() const { return name_; }
   Simulation& simulation() { return *sim_; }
@@ -47,7 +49,9 @@ class Scenario {
   std::unique_ptr<ContactModel> packing_contacts_;  // used while the packer runs, when the scenario asks
   std::vector<Phase> phases_;
   std::vector<std::unique_ptr<Recorder>> recorders_;
-  std::vector<std::string> user_columns_;  // declared by phase scripts, recorded in series.csv
+  std::vector<std::string> user_columns_;
+  uint64_t checkpoint_every_ = 0;
+  RunResult run_from(const RunOptions& options, bool resuming);  // declared by phase scripts, recorded in series.csv
 };
 
 // The tables of the scenario's own blocks, for validation and for `rockdem list`.
@@ -58,6 +62,7 @@ ParamTable material_table();
 ParamTable integration_table();
 ParamTable neighbor_table();
 ParamTable phase_table();
+ParamTable checkpoint_table();
 ParamTable lua_phase_table();
 
 }  // namespace rockdem

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 
 #include "framework/csv.hpp"
 #include "framework/registry.hpp"
@@ -27,7 +28,11 @@ class Series final : public Recorder {
                "coordination[-]", "kinetic_energy[J]", "strain_energy[J]", "unbalanced_ratio[-]", "bonds_intact[-]",
                "bonds_broken[-]", "released_energy[J]"};
     header.insert(header.end(), user_columns_.begin(), user_columns_.end());
-    csv_.open(ctx.run_dir + "/" + file_, header);
+    if (auto it = ctx.resume_bytes.find(file_); it != ctx.resume_bytes.end()) {
+      csv_.reopen(ctx.run_dir + "/" + file_, it->second);
+      reload_curves(ctx.run_dir + "/" + file_ + ".part", it->second);
+    } else
+      csv_.open(ctx.run_dir + "/" + file_, header);
     csv_.row() << std::setprecision(10);
   }
 
@@ -56,12 +61,34 @@ class Series final : public Recorder {
     }
   }
 
+  std::string stream_name() const override { return file_; }
+  uint64_t stream_bytes() override { return csv_.is_open() ? csv_.bytes() : 0; }
+
   void finish(const Simulation&) override {
     csv_.finish();
     if (plot_ && !run_dir_.empty() && !curves_.empty()) write_plot();
   }
 
  private:
+  // Resuming: the picture must show the rows written before the checkpoint too.
+  void reload_curves(const std::string& path, uint64_t bytes) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);  // header
+    while (uint64_t(in.tellg()) < bytes && std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+      if (cells.size() < 15) continue;
+      if (curves_.empty() || curves_.back().phase != cells[0]) curves_.push_back({cells[0], {}, {}, {}, {}});
+      Curve& c = curves_.back();
+      c.axial.push_back(100 * std::stod(cells[3]));
+      c.volumetric.push_back(100 * std::stod(cells[5]));
+      c.lateral.push_back(std::stod(cells[13]) / 1e6);
+      c.deviator.push_back(std::stod(cells[14]) / 1e6);
+    }
+  }
+
   // The stress–strain picture beside the table: deviator, volumetric strain and lateral stress against
   // axial strain, one line per phase (each phase measures strain from its own start).
   void write_plot() const {

@@ -18,6 +18,7 @@ const char* usage =
     "usage:\n"
     "  rockdem run SCENARIO [--out DIR] [--set key.path=value]... [--threads N] [--quiet] [--unsafe-lua]\n"
     "  rockdem check SCENARIO [--set key.path=value]...\n"
+    "  rockdem resume RUN_FOLDER [--threads N] [--quiet]   continue a killed run from its checkpoint\n"
     "  rockdem contact TEST [--out DIR] [--set key.path=value]...   two-particle contact test\n"
     "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, contact_test\n"
     "  rockdem bench [SCENARIO] [--json] [--set key.path=value]... [--threads N]\n";
@@ -197,6 +198,18 @@ int main(int argc, char** argv) {
     }
     if (a.command == "list") return cmd_list(a.scenario);
     if (a.command == "contact") return cmd_contact(a);
+    if (a.command == "resume") {
+      if (a.scenario.empty()) bad_usage("resume needs a run folder");
+      const std::string dir = a.scenario;
+      Scenario sc = Scenario::build(ConfigTree::load_file(dir + "/config.resolved.yaml", {}, a.unsafe_lua), a.unsafe_lua);
+      RunOptions opt;
+      opt.quiet = a.quiet;
+      opt.threads = a.threads;
+      opt.out_dir = dir;
+      RunResult r = sc.resume(opt);
+      if (!a.quiet) std::fprintf(stderr, "run folder: %s (resumed, %llu more steps)\n", r.run_dir.c_str(), (unsigned long long)r.phase_steps);
+      return 0;
+    }
     if (a.command == "bench") return cmd_bench(a);
     if (a.command == "--help" || a.command == "-h" || a.command == "help") {
       std::printf("%s", usage);

@@ -1,7 +1,12 @@
 // The default scenario on a small specimen (a few hundred discs), end to end through the command line:
 // physically sane series, identical results for the same seed, and a specimen that reloads bit for bit.
 #include <catch2/catch.hpp>
+#include <sys/wait.h>
+
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <thread>
 
 #include "framework/hdf5_io.hpp"
 #include "support.hpp"
@@ -194,4 +199,36 @@ TEST_CASE("determinism: a bonded run breaks the same bonds in the same order on 
   CHECK(std::count(events[0].begin(), events[0].end(), '\n') > 10);  // bonds did break
   CHECK(events[0] == events[1]);
   CHECK(series[0] == series[1]);
+}
+
+TEST_CASE("resume: a killed run continues from its checkpoint to the same result", "[e2e][restart][slow]") {
+  std::string out = test::temp_dir("biaxial_killed");
+  // Checkpoints every 2,000 steps; killed (SIGKILL, no chance to tidy up) once one is in the shear phase.
+  const std::string cmd = std::string(ROCKDEM_BINARY) + " run " + scenario + small + " --set checkpoint.every=2000 --quiet --out " +
+                          out + " > /dev/null 2>&1 & echo $!";
+  FILE* p = popen(cmd.c_str(), "r");
+  int pid = 0;
+  REQUIRE(fscanf(p, "%d", &pid) == 1);
+  pclose(p);
+  bool in_shear = false;
+  for (int k = 0; k < 3000 && !in_shear; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    try {
+      if (std::filesystem::exists(out + "/checkpoint.h5")) in_shear = read_progress(out + "/checkpoint.h5").at("phase") == 1;
+    } catch (...) {
+    }
+  }
+  REQUIRE(in_shear);
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  REQUIRE_FALSE(std::filesystem::exists(out + "/series.csv"));  // the killed run left no half file
+  auto r = test::run_cli("resume " + out + " --quiet");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(test::read_text(out + "/series.csv") == test::read_text(small_run() + "/series.csv"));
+  CHECK_FALSE(std::filesystem::exists(out + "/checkpoint.h5"));
+  auto again = test::run_cli("resume " + out + " --quiet");
+  CHECK(again.status == 2);  // nothing left to resume
+  CHECK_THAT(again.output, Catch::Contains("no checkpoint to resume from"));
 }
