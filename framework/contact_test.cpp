@@ -87,6 +87,8 @@ class LegDriver final : public Controller {
 ContactTest ContactTest::build(ConfigNode root) {
   ContactTest ct;
   ct.root_ = root;
+  if (!root.has("contact_test") && root.has("phases"))
+    root.child("phases").fail("this file is a scenario, not a contact test: run it with `rockdem run`");
   ParamTable top = common_top_table();
   top.block("contact_test", "the two discs and the path");
   Params tp = top.read(root);

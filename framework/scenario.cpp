@@ -125,6 +125,7 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
   Scenario sc;
   sc.root_ = root;
   const Catalog& cat = Catalog::get();
+  if (root.has("contact_test")) root.child("contact_test").fail("this file is a two-particle contact test: run it with `rockdem contact`");
   Params top = scenario_table().read(root);
   sc.name_ = top.has("name") ? top.str("name") : file_stem(root.source().file);
   sc.ctx_.seed = uint64_t(top.integer("seed"));
