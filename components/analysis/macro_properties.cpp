@@ -73,8 +73,9 @@ Marked marked_stresses(const Curve& c, const Elastic& e, double tolerance) {
   const double drop = plateau - crack[ip];
   size_t ici = icc;
   if (drop > 0) {
-    // The last point still on the plateau, after which the crack volumetric strain stays below it.
-    for (size_t k = ip; k > icc; --k)
+    // The last point still on the plateau, after which the crack volumetric strain stays below it; crack
+    // initiation precedes crack damage, so the search ends at σ_cd.
+    for (size_t k = std::max(icd, icc); k > icc; --k)
       if (crack[k] >= plateau - tolerance * drop) {
         ici = k;
         break;

@@ -4,10 +4,12 @@ namespace rockdem {
 
 void register_series(Catalog& c);
 void register_events(Catalog& c);
+void register_report(Catalog& c);
 
 void register_recorders(Catalog& c) {
   register_series(c);
   register_events(c);
+  register_report(c);
 }
 
 }  // namespace rockdem
