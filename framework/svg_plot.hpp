@@ -18,6 +18,7 @@ struct Line {
 struct Chart {
   std::string title, x_label, y_label;
   std::vector<Line> lines;
+  std::vector<std::pair<double, std::string>> marks;  // labelled vertical lines (stage bounds)
 };
 
 namespace detail {
@@ -61,17 +62,24 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
   s += "<text x='" + num((L + R) / 2) + "' y='" + num(y0 + 18) + "' text-anchor='middle' font-size='14'>" + c.title + "</text>\n";
   s += "<rect x='" + num(L) + "' y='" + num(T) + "' width='" + num(R - L) + "' height='" + num(B - T) +
        "' fill='none' stroke='#444'/>\n";
+  auto tick = [](double v, double step) { return std::abs(v) < 1e-9 * step ? 0.0 : v; };  // no "-2.8e-17"
   for (double x = xmin; x <= xmax + 0.5 * xs; x += xs) {
     s += "<line x1='" + num(px(x)) + "' y1='" + num(T) + "' x2='" + num(px(x)) + "' y2='" + num(B) + "' stroke='#ddd'/>\n";
-    s += "<text x='" + num(px(x)) + "' y='" + num(B + 15) + "' text-anchor='middle' font-size='11'>" + num(x) + "</text>\n";
+    s += "<text x='" + num(px(x)) + "' y='" + num(B + 15) + "' text-anchor='middle' font-size='11'>" + num(tick(x, xs)) + "</text>\n";
   }
   for (double y = ymin; y <= ymax + 0.5 * ys; y += ys) {
     s += "<line x1='" + num(L) + "' y1='" + num(py(y)) + "' x2='" + num(R) + "' y2='" + num(py(y)) + "' stroke='#ddd'/>\n";
-    s += "<text x='" + num(L - 5) + "' y='" + num(py(y) + 4) + "' text-anchor='end' font-size='11'>" + num(y) + "</text>\n";
+    s += "<text x='" + num(L - 5) + "' y='" + num(py(y) + 4) + "' text-anchor='end' font-size='11'>" + num(tick(y, ys)) + "</text>\n";
   }
   s += "<text x='" + num((L + R) / 2) + "' y='" + num(B + 35) + "' text-anchor='middle' font-size='12'>" + c.x_label + "</text>\n";
   s += "<text transform='translate(" + num(x0 + 15) + "," + num((T + B) / 2) + ") rotate(-90)' text-anchor='middle' font-size='12'>" +
        c.y_label + "</text>\n";
+  for (const auto& [x, label] : c.marks) {
+    if (!std::isfinite(x) || x < xmin || x > xmax) continue;
+    s += "<line x1='" + num(px(x)) + "' y1='" + num(T) + "' x2='" + num(px(x)) + "' y2='" + num(B) +
+         "' stroke='#888' stroke-dasharray='4,3'/>\n";
+    s += "<text x='" + num(px(x) + 3) + "' y='" + num(T + 12) + "' font-size='10' fill='#555'>" + label + "</text>\n";
+  }
   for (size_t k = 0; k < c.lines.size(); ++k) {
     const Line& l = c.lines[k];
     std::string pts;

@@ -1,6 +1,9 @@
 // `events`: every bond break of the run — step, time, the two particles, contact point, normal, failure mode
 // and the loads that broke it — to events.csv (the same table is in run.h5 under /events).
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
+#include <sstream>
 
 #include "framework/csv.hpp"
 #include "framework/registry.hpp"
@@ -28,6 +31,52 @@ class Events final : public Recorder {
         << e.normal.x() << ',' << e.normal.y() << ',' << break_mode_name(e.mode) << ',' << e.fn << ',' << e.fs
         << ',' << e.moment << ',' << e.energy << '\n';
     csv.finish();
+    if (!sim.events.empty()) write_crack_map(sim);
+  }
+
+  // The crack map: the specimen's discs, and each broken bond as a short crack across its contact point
+  // (perpendicular to the contact normal), coloured by failure mode.
+  void write_crack_map(const Simulation& sim) const {
+    const Particles& p = sim.scene.particles;
+    Vec2 lo = p.pos[0], hi = p.pos[0];
+    for (size_t i = 0; i < p.size(); ++i) {
+      lo = lo.cwiseMin(Vec2(p.pos[i].array() - p.radius[i]));
+      hi = hi.cwiseMax(Vec2(p.pos[i].array() + p.radius[i]));
+    }
+    const double width = 640, scale = width / std::max(hi.x() - lo.x(), 1e-300);
+    const double height = (hi.y() - lo.y()) * scale;
+    auto X = [&](double x) { return (x - lo.x()) * scale; };
+    auto Y = [&](double y) { return height - (y - lo.y()) * scale; };
+    static const char* colour[6] = {"#000", "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+    std::ostringstream o;
+    o.precision(5);
+    o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height + 40
+      << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n<g fill='none' stroke='#bbb' stroke-width='0.5'>\n";
+    for (size_t i = 0; i < p.size(); ++i)
+      o << "<circle cx='" << X(p.pos[i].x()) << "' cy='" << Y(p.pos[i].y()) << "' r='" << p.radius[i] * scale << "'/>\n";
+    o << "</g>\n<g stroke-width='2'>\n";
+    for (const BondEvent& e : sim.events) {
+      const double half = 0.5 * std::min(p.radius[e.i], p.radius[e.j]);
+      const Vec2 t = perp(e.normal) * half, a = e.point - t, b = e.point + t;
+      o << "<line x1='" << X(a.x()) << "' y1='" << Y(a.y()) << "' x2='" << X(b.x()) << "' y2='" << Y(b.y())
+        << "' stroke='" << colour[size_t(e.mode)] << "'/>\n";
+    }
+    o << "</g>\n";
+    size_t count[6] = {};
+    for (const BondEvent& e : sim.events) ++count[size_t(e.mode)];
+    double x = 10;
+    for (int k = 1; k <= 5; ++k) {
+      o << "<text x='" << x << "' y='" << height + 25 << "' font-size='12' fill='" << colour[k] << "'>"
+        << break_mode_name(BreakMode(k)) << " " << count[k] << "</text>\n";
+      x += 120;
+    }
+    o << "</svg>\n";
+    const std::string path = dir_ + "/crack_map.svg";
+    {
+      std::ofstream out(path + ".part");
+      out << o.str();
+    }
+    std::filesystem::rename(path + ".part", path);
   }
 
  private:

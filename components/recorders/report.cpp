@@ -10,6 +10,7 @@
 
 #include "components/analysis/macro_properties.hpp"
 #include "framework/registry.hpp"
+#include "framework/svg_plot.hpp"
 
 namespace rockdem {
 
@@ -69,6 +70,8 @@ class Report final : public Recorder {
          << confining_ / 1e6 << " MPa |\n\nE and ν: " << e.rule << ".\n\n| stage | stress from–to (MPa) | axial strain from–to |\n|---|---|---|\n";
       for (const auto& s : mk.stages)
         md << "| " << s.name << " | " << s.stress_from / 1e6 << " – " << s.stress_to / 1e6 << " | " << s.strain_from << " – " << s.strain_to << " |\n";
+      md << "\n![stress–strain curves and bond breaks](report.svg)\n";
+      write_picture(mk);
     } catch (const std::exception& ex) {
       json << "  \"error\": \"" << ex.what() << "\",\n";
       md << "The curve could not be analysed: " << ex.what() << "\n";
@@ -104,6 +107,27 @@ class Report final : public Recorder {
     char buf[20];
     std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
     return buf;
+  }
+
+  // Axial stress against axial, lateral and volumetric strain; below it, the cumulative bond breaks; the stage
+  // bounds marked on both.
+  void write_picture(const analysis::Marked& mk) const {
+    svg::Chart curves{"axial stress against strain", "strain [%] (compression positive)", "axial stress [MPa]", {}, {}};
+    svg::Line ax{"axial", {}, {}}, lat{"lateral", {}, {}}, vol{"volumetric", {}, {}};
+    svg::Chart breaks{"cumulative bond breaks", "axial strain [%]", "bond breaks", {}, {}};
+    svg::Line br{"breaks", {}, {}};
+    for (size_t k = 0; k < curve_.axial_stress.size(); ++k) {
+      const double s = curve_.axial_stress[k] / 1e6;
+      ax.x.push_back(100 * curve_.axial_strain[k]), ax.y.push_back(s);
+      lat.x.push_back(100 * curve_.lateral_strain[k]), lat.y.push_back(s);
+      vol.x.push_back(100 * (curve_.axial_strain[k] + curve_.lateral_strain[k])), vol.y.push_back(s);
+      br.x.push_back(100 * curve_.axial_strain[k]), br.y.push_back(curve_.cracks[k]);
+    }
+    curves.lines = {ax, lat, vol};
+    breaks.lines = {br};
+    const char* names[4] = {"σcc", "σci", "σcd", "peak"};
+    for (int k = 0; k < 4; ++k) breaks.marks.push_back({100 * mk.stages[size_t(k)].strain_to, names[k]});
+    write(dir_ + "/report.svg", svg::document({curves, breaks}));
   }
 
   std::string phase_, dir_, law_, hash_;

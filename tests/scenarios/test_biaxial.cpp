@@ -252,6 +252,10 @@ TEST_CASE("report: a bonded uniaxial test reports ordered marked stresses and it
   for (const char* mode : {"tension", "shear", "rolling", "compression", "combined"}) broken += rep["bonds_broken"][mode].as<int>();
   CHECK(broken > 10);
   CHECK(rep["stages"].size() == 5);
-  CHECK(std::filesystem::exists(out + "/report.md"));
-  CHECK(std::filesystem::exists(out + "/events.csv"));
+  for (const char* f : {"report.md", "report.svg", "events.csv", "crack_map.svg"}) CHECK(std::filesystem::exists(out + "/" + f));
+  // The crack map draws one crack per event.
+  const std::string map = test::read_text(out + "/crack_map.svg");
+  size_t lines = 0;
+  for (size_t at = map.find("<line"); at != std::string::npos; at = map.find("<line", at + 1)) ++lines;
+  CHECK(lines == size_t(broken));
 }
