@@ -1,6 +1,8 @@
 #include "framework/measure.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace rockdem {
 
@@ -10,12 +12,34 @@ Extent specimen_extent(const Scene& s) {
   if (!s.box.has_sides() || !s.box.has_platens()) {
     if (p.size() == 0) return e;
     Vec2 lo = p.pos[0], hi = p.pos[0];
+    double rmax = 0;
     for (size_t i = 0; i < p.size(); ++i) {
       lo = lo.cwiseMin(Vec2(p.pos[i].array() - p.radius[i]));
       hi = hi.cwiseMax(Vec2(p.pos[i].array() + p.radius[i]));
+      rmax = std::max(rmax, p.radius[i]);
     }
     e.width = hi.x() - lo.x();
     e.height = hi.y() - lo.y();
+    // A free side is measured as the mean, over slices two radii thick, of each slice's extent: one disc
+    // that comes loose changes its own slice, not the specimen's width.
+    auto sliced = [&](int along, double fallback) {
+      const int across = 1 - along;
+      const double slice = 2 * rmax, start = lo[across];
+      const size_t n = std::max<size_t>(1, size_t((hi[across] - lo[across]) / slice));
+      std::vector<double> mn(n, 1e300), mx(n, -1e300);
+      for (size_t i = 0; i < p.size(); ++i) {
+        const size_t k = std::min(n - 1, size_t((p.pos[i][across] - start) / slice));
+        mn[k] = std::min(mn[k], p.pos[i][along] - p.radius[i]);
+        mx[k] = std::max(mx[k], p.pos[i][along] + p.radius[i]);
+      }
+      double sum = 0;
+      size_t used = 0;
+      for (size_t k = 0; k < n; ++k)
+        if (mx[k] > mn[k]) sum += mx[k] - mn[k], ++used;
+      return used ? sum / double(used) : fallback;
+    };
+    if (!s.box.has_sides()) e.width = sliced(0, e.width);
+    if (!s.box.has_platens()) e.height = sliced(1, e.height);
   }
   if (s.box.has_sides()) e.width = s.box.width(s.walls);
   if (s.box.has_platens()) e.height = s.box.height(s.walls);

@@ -69,7 +69,18 @@ Marked marked_stresses(const Curve& c, const Elastic& e, double tolerance) {
   std::vector<double> crack(ip + 1);
   for (size_t k = 0; k <= ip; ++k)
     crack[k] = c.axial_strain[k] + c.lateral_strain[k] - (1 - e.poisson_ratio) * c.axial_stress[k] / e.young_modulus;
-  const double plateau = *std::max_element(crack.begin(), crack.begin() + long(std::max(icd, icc)) + 1);
+  // The plateau is the crack volumetric strain's median over the elastic window: a maximum would follow the
+  // noise of the first, barely loaded points.
+  std::vector<double> window;
+  for (size_t k = 0; k <= ip; ++k)
+    if (c.axial_stress[k] >= e.from && c.axial_stress[k] <= e.to) window.push_back(crack[k]);
+  double plateau;
+  if (window.empty()) {
+    plateau = *std::max_element(crack.begin(), crack.begin() + long(std::max(icd, icc)) + 1);
+  } else {
+    std::nth_element(window.begin(), window.begin() + long(window.size() / 2), window.end());
+    plateau = window[window.size() / 2];
+  }
   const double drop = plateau - crack[ip];
   size_t ici = icc;
   if (drop > 0) {
