@@ -46,12 +46,14 @@ Extent specimen_extent(const Scene& s) {
   return e;
 }
 
-double support_length(const Scene& s, int wall) {
+double support_length(const Scene& s, int wall, const Extent& e) {
   const BoundaryBox& b = s.box;
-  if (wall == b.left || wall == b.right) return specimen_extent(s).height;
-  if (wall == b.top || wall == b.bottom) return specimen_extent(s).width;
+  if (wall == b.left || wall == b.right) return e.height;
+  if (wall == b.top || wall == b.bottom) return e.width;
   return (s.walls[wall].b - s.walls[wall].a).norm();
 }
+
+double support_length(const Scene& s, int wall) { return support_length(s, wall, specimen_extent(s)); }
 
 StrainReference StrainReference::of(const Scene& s) {
   StrainReference r;
@@ -64,9 +66,11 @@ StrainReference StrainReference::of(const Scene& s) {
   return r;
 }
 
-double wall_stress(const Scene& s, int wall) {
+double wall_stress(const Scene& s, int wall) { return wall_stress(s, wall, specimen_extent(s)); }
+
+double wall_stress(const Scene& s, int wall, const Extent& e) {
   const Wall& w = s.walls[wall];
-  double length = support_length(s, wall);
+  double length = support_length(s, wall, e);
   if (length <= 0) return 0;
   return -w.force.dot(w.inward) / (length * s.thickness);
 }
@@ -88,12 +92,12 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
       m.volumetric_strain = m.axial_strain + m.lateral_strain;
     }
     if (s.box.has_sides()) {
-      m.stress_left = wall_stress(s, s.box.left);
-      m.stress_right = wall_stress(s, s.box.right);
+      m.stress_left = wall_stress(s, s.box.left, e);
+      m.stress_right = wall_stress(s, s.box.right, e);
     }
     if (s.box.has_platens()) {
-      m.stress_bottom = wall_stress(s, s.box.bottom);
-      m.stress_top = wall_stress(s, s.box.top);
+      m.stress_bottom = wall_stress(s, s.box.bottom, e);
+      m.stress_top = wall_stress(s, s.box.top, e);
     }
     m.axial_stress = 0.5 * (m.stress_bottom + m.stress_top);
     m.lateral_stress = 0.5 * (m.stress_left + m.stress_right);

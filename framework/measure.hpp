@@ -36,9 +36,12 @@ struct Extent {
 Extent specimen_extent(const Scene& s);
 
 // Length of specimen boundary a wall supports: the specimen's extent along it.
+double support_length(const Scene& s, int wall, const Extent& e);
 double support_length(const Scene& s, int wall);
 
-// Stress a wall carries, compression positive: −F·inward / (supported length · thickness).
+// Stress a wall carries, compression positive: −F·inward / (supported length · thickness). Pass the extent
+// when several walls are measured at once: without side walls it costs a pass over the particles.
+double wall_stress(const Scene& s, int wall, const Extent& e);
 double wall_stress(const Scene& s, int wall);
 
 Measures measure(const Simulation& sim, const StrainReference& ref);

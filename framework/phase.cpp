@@ -84,7 +84,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     for (Recorder* r : hooks.recorders) record_now = record_now || n % r->interval() == 0;
     const bool check_now = n % stop.check_every == 0;
     const bool script_now = phase.script && n % phase.script->every() == 0;
-    const auto t_script = std::chrono::steady_clock::now();
+    const auto t_script = script_now ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     if (record_now || script_now || (check_now && needs_measures)) m = measure(sim, ref);
     bool script_done = false;
     if (script_now) {
