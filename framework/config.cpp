@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -66,8 +67,11 @@ std::string ConfigNode::where() const {
     if (path_ == key || path_.starts_with(key + ".") || path_.starts_with(key + "["))
       return src_->file + ": --set " + key + "=" + text;
   }
-  if (mark_.line < 0) return src_->file;
-  return src_->file + ":" + std::to_string(mark_.line + 1) + ":" + std::to_string(mark_.column + 1);
+  std::string file = src_->file;
+  for (const auto& [key, from] : src_->included)
+    if (path_ == key || path_.starts_with(key + ".") || path_.starts_with(key + "[")) file = from;
+  if (mark_.line < 0) return file;
+  return file + ":" + std::to_string(mark_.line + 1) + ":" + std::to_string(mark_.column + 1);
 }
 
 void ConfigNode::fail(const std::string& message) const {
@@ -128,6 +132,106 @@ ConfigNode ConfigTree::from_yaml(YAML::Node root, const std::string& label) {
   n.mark_ = root.Mark();
   return n;
 }
+
+namespace {
+
+// `law: NAME` takes the blocks of a law's parameter set from laws/NAME.yaml beside the scenario (or from the
+// file NAME names, relative to the scenario): contact_law, wall_contact_law, group_contact_law. A key the
+// scenario itself sets inside contact_law (or by --set) wins over the file's, so a calibrated set can be
+// varied one parameter at a time.
+void include_law_file(YAML::Node& root, const std::string& scenario_path, SourceInfo& src) {
+  if (!root["law"].IsDefined()) return;
+  const YAML::Node law = root["law"];
+  const std::string where = src.overrides.count("law") ? scenario_path + ": --set law=" + src.overrides.at("law")
+                                                        : scenario_path + ":" + std::to_string(law.Mark().line + 1) + ":" +
+                                                              std::to_string(law.Mark().column + 1);
+  if (!law.IsScalar()) throw ConfigError(where + ": law: expected the name of a law parameter file");
+  const std::string name = law.Scalar();
+  std::filesystem::path folder = root["scenario_folder"].IsDefined() && root["scenario_folder"].IsScalar()
+                                     ? std::filesystem::path(root["scenario_folder"].Scalar())
+                                     : std::filesystem::path(scenario_path).parent_path();
+  const bool is_path = name.find('/') != std::string::npos || name.ends_with(".yaml");
+  const std::filesystem::path file = is_path ? folder / name : folder / "laws" / (name + ".yaml");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    std::string known;
+    for (const auto& e : std::filesystem::directory_iterator(folder / "laws", ec))
+      if (e.path().extension() == ".yaml") known += (known.empty() ? "" : ", ") + e.path().stem().string();
+    throw ConfigError(where + ": law: no law file " + file.string() + (known.empty() ? "" : ", expected one of: " + known));
+  }
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": (yaml): malformed YAML: " + e.msg);
+  }
+  if (!doc.IsMap() || !doc["contact_law"].IsMap())
+    throw ConfigError(file.string() + ":1:1: (top level): a law file needs a contact_law block");
+  for (const auto& it : doc) {
+    const std::string key = it.first.Scalar();
+    if (key != "contact_law" && key != "wall_contact_law" && key != "group_contact_law" && key != "description")
+      throw ConfigError(file.string() + ":" + std::to_string(it.first.Mark().line + 1) + ":1: " + key +
+                        ": a law file holds contact_law, wall_contact_law, group_contact_law and description only");
+  }
+  for (const char* key : {"contact_law", "wall_contact_law", "group_contact_law"}) {
+    if (!doc[key].IsDefined()) continue;
+    YAML::Node mine = root[key];
+    if (key == std::string("contact_law") && mine.IsDefined() && mine.IsMap()) {
+      YAML::Node merged = YAML::Clone(doc[key]);
+      for (const auto& it : doc[key]) src.included[std::string(key) + "." + it.first.Scalar()] = file.string();
+      for (const auto& it : mine) {
+        merged[it.first.Scalar()] = it.second;
+        src.included.erase(std::string(key) + "." + it.first.Scalar());
+      }
+      root[key] = merged;
+    } else if (!mine.IsDefined()) {
+      root[key] = YAML::Clone(doc[key]);
+      src.included[key] = file.string();
+    }
+  }
+}
+
+// `vars: {confining: 5 MPa}` at the top level, and `$confining` as any value: one number a scenario is
+// about, stated once and varied with --set vars.confining=10MPa (a suite varies it per test).
+void substitute_vars(YAML::Node& root, const std::string& path) {
+  const YAML::Node vars = root["vars"];
+  if (vars.IsDefined() && !vars.IsMap())
+    throw ConfigError(path + ":" + std::to_string(vars.Mark().line + 1) + ": vars: expected a map of name: value");
+  std::function<void(YAML::Node, const std::string&)> walk = [&](YAML::Node n, const std::string& at) {
+    if (n.IsMap()) {
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        const std::string key = it->first.Scalar();
+        if (at.empty() && key == "vars") continue;
+        YAML::Node v = it->second;
+        if (v.IsScalar() && v.Scalar().size() > 1 && v.Scalar()[0] == '$') {
+          const std::string name = v.Scalar().substr(1);
+          if (!vars.IsDefined() || !vars[name].IsDefined())
+            throw ConfigError(path + ":" + std::to_string(v.Mark().line + 1) + ":" + std::to_string(v.Mark().column + 1) + ": " +
+                              join_path(at, key) + ": no variable '" + name + "' in vars");
+          n[key] = YAML::Clone(vars[name]);
+        } else {
+          walk(v, join_path(at, key));
+        }
+      }
+    } else if (n.IsSequence()) {
+      for (size_t k = 0; k < n.size(); ++k) {
+        YAML::Node v = n[k];
+        if (v.IsScalar() && v.Scalar().size() > 1 && v.Scalar()[0] == '$') {
+          const std::string name = v.Scalar().substr(1);
+          if (!vars.IsDefined() || !vars[name].IsDefined())
+            throw ConfigError(path + ":" + std::to_string(v.Mark().line + 1) + ": " + at + "[" + std::to_string(k) +
+                              "]: no variable '" + name + "' in vars");
+          n[k] = YAML::Clone(vars[name]);
+        } else {
+          walk(v, at + "[" + std::to_string(k) + "]");
+        }
+      }
+    }
+  };
+  walk(root, "");
+}
+
+}  // namespace
 
 ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std::string>& sets, bool unsafe_lua) {
   auto src = std::make_shared<SourceInfo>();
@@ -211,6 +315,8 @@ ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std:
     }
     src->overrides[shown] = text;
   }
+  include_law_file(root, path, *src);
+  substitute_vars(root, path);
   ConfigNode n(root, src, "");
   n.mark_ = root.Mark();
   return n;

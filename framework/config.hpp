@@ -19,6 +19,7 @@ namespace rockdem {
 struct SourceInfo {
   std::string file;                              // scenario file as the user named it
   std::map<std::string, std::string> overrides;  // key path -> text of a --set
+  std::map<std::string, std::string> included;   // key path -> the law file it came from (`law: name`)
 };
 
 // A node of the scenario tree with its provenance. Copies share the underlying YAML node.

@@ -7,13 +7,19 @@
 #include "framework/scene.hpp"
 
 namespace rockdem {
+struct Measures;
+}
+
+namespace rockdem {
 
 class Controller {
  public:
   virtual ~Controller() = default;
   virtual void begin(Scene& scene) = 0;  // at the start of the phase
-  // When a phase continues from a checkpoint: take up the state the walls were saved with.
-  virtual void resume(Scene& scene) { begin(scene); }
+  // When a phase continues from a checkpoint: take up the state the walls were saved with, and what state()
+  // returned when the checkpoint was written (a grip's reference length, say).
+  virtual void resume(Scene& scene, const std::vector<double>& saved) { (void)saved, begin(scene); }
+  virtual std::vector<double> state() const { return {}; }
   virtual void apply(Scene& scene) = 0;  // every step
   virtual void end(Scene& scene) = 0;    // at the end of the phase (walls stop)
   // Largest relative deviation from a stress target, for stop conditions; 0 for controllers without one.
@@ -25,6 +31,9 @@ class Controller {
   // controller has no such setting; throws std::invalid_argument for a value out of range.
   virtual bool set(const std::string& what, double value) { (void)what, (void)value; return false; }
   virtual std::string kind() const = 0;
+  // Boundaries that are not walls (grips, a membrane) know what they impose and carry: they write it into
+  // the measurements (stress, strain, the load whose peak the stop rule watches) after the walls are measured.
+  virtual void annotate(const Scene&, Measures&) const {}
 };
 
 }  // namespace rockdem

@@ -20,8 +20,7 @@ Extent specimen_extent(const Scene& s) {
     }
     e.width = hi.x() - lo.x();
     e.height = hi.y() - lo.y();
-    // A free side is measured as the mean, over slices two radii thick, of each slice's extent: one disc
-    // that comes loose changes its own slice, not the specimen's width.
+    // A free side is measured slice by slice (slices two radii thick), each slice's extent.
     auto sliced = [&](int along, double fallback) {
       const int across = 1 - along;
       const double slice = 2 * rmax, start = lo[across];
@@ -32,11 +31,18 @@ Extent specimen_extent(const Scene& s) {
         mn[k] = std::min(mn[k], p.pos[i][along] - p.radius[i]);
         mx[k] = std::max(mx[k], p.pos[i][along] + p.radius[i]);
       }
-      double sum = 0;
-      size_t used = 0;
+      std::vector<double> widths;
       for (size_t k = 0; k < n; ++k)
-        if (mx[k] > mn[k]) sum += mx[k] - mn[k], ++used;
-      return used ? sum / double(used) : fallback;
+        if (mx[k] > mn[k]) widths.push_back(mx[k] - mn[k]);
+      if (widths.empty()) return fallback;
+      // A mean trimmed of the widest and narrowest tenth: a disc that comes loose from a free side (an unbonded
+      // disc the walls held) moves its own slice, and a plain mean would carry that jump into the lateral
+      // strain, while a median would not see the specimen bulge.
+      std::sort(widths.begin(), widths.end());
+      const size_t cut = widths.size() / 10;
+      double sum = 0;
+      for (size_t k = cut; k < widths.size() - cut; ++k) sum += widths[k];
+      return sum / double(widths.size() - 2 * cut);
     };
     if (!s.box.has_sides()) e.width = sliced(0, e.width);
     if (!s.box.has_platens()) e.height = sliced(1, e.height);
@@ -55,14 +61,61 @@ double support_length(const Scene& s, int wall, const Extent& e) {
 
 double support_length(const Scene& s, int wall) { return support_length(s, wall, specimen_extent(s)); }
 
+namespace {
+
+// The outermost disc on each side of every slice across `along` (0: slices stacked in y, widths along x).
+void boundary_discs(const Particles& p, int along, std::vector<uint32_t>& low, std::vector<uint32_t>& high) {
+  const int across = 1 - along;
+  double lo = 1e300, hi = -1e300, rmax = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    lo = std::min(lo, p.pos[i][across] - p.radius[i]);
+    hi = std::max(hi, p.pos[i][across] + p.radius[i]);
+    rmax = std::max(rmax, p.radius[i]);
+  }
+  const double slice = 2 * rmax;
+  const size_t n = std::max<size_t>(1, size_t((hi - lo) / slice));
+  std::vector<int64_t> mn(n, -1), mx(n, -1);
+  for (uint32_t i = 0; i < p.size(); ++i) {
+    const size_t k = std::min(n - 1, size_t((p.pos[i][across] - lo) / slice));
+    if (mn[k] < 0 || p.pos[i][along] - p.radius[i] < p.pos[mn[k]][along] - p.radius[mn[k]]) mn[k] = i;
+    if (mx[k] < 0 || p.pos[i][along] + p.radius[i] > p.pos[mx[k]][along] + p.radius[mx[k]]) mx[k] = i;
+  }
+  for (size_t k = 0; k < n; ++k)
+    if (mn[k] >= 0 && mn[k] != mx[k]) low.push_back(uint32_t(mn[k])), high.push_back(uint32_t(mx[k]));
+}
+
+// Mean extent between the followed pairs, trimmed of the widest and narrowest tenth: a disc that comes loose
+// from a free side moves its own pair only.
+double followed_extent(const Particles& p, int along, const std::vector<uint32_t>& low, const std::vector<uint32_t>& high) {
+  std::vector<double> w;
+  for (size_t k = 0; k < low.size(); ++k)
+    w.push_back(p.pos[high[k]][along] + p.radius[high[k]] - (p.pos[low[k]][along] - p.radius[low[k]]));
+  if (w.empty()) return 0;
+  std::sort(w.begin(), w.end());
+  const size_t cut = w.size() / 10;
+  double sum = 0;
+  for (size_t k = cut; k < w.size() - cut; ++k) sum += w[k];
+  return sum / double(w.size() - 2 * cut);
+}
+
+Extent extent_from(const Scene& s, const StrainReference& ref) {
+  Extent e = specimen_extent(s);
+  if (!ref.left.empty()) e.width = followed_extent(s.particles, 0, ref.left, ref.right);
+  if (!ref.bottom.empty()) e.height = followed_extent(s.particles, 1, ref.bottom, ref.top);
+  return e;
+}
+
+}  // namespace
+
 StrainReference StrainReference::of(const Scene& s) {
   StrainReference r;
-  if (s.box.has_sides() || s.box.has_platens()) {
-    Extent e = specimen_extent(s);
-    r.width = e.width;
-    r.height = e.height;
-    r.valid = true;
-  }
+  if (s.particles.size() == 0) return r;
+  if (!s.box.has_sides()) boundary_discs(s.particles, 0, r.left, r.right);
+  if (!s.box.has_platens()) boundary_discs(s.particles, 1, r.bottom, r.top);
+  const Extent e = extent_from(s, r);
+  r.width = e.width;
+  r.height = e.height;
+  r.valid = true;
   return r;
 }
 
@@ -80,9 +133,9 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
   const Particles& p = s.particles;
   Measures m;
   double area = 0;
-  if (s.box.has_sides() || s.box.has_platens()) {
+  if (s.box.has_sides() || s.box.has_platens() || ref.valid) {
     m.box = true;
-    Extent e = specimen_extent(s);
+    const Extent e = ref.valid ? extent_from(s, ref) : specimen_extent(s);
     m.width = e.width;
     m.height = e.height;
     area = m.width * m.height;
@@ -102,6 +155,7 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
     m.axial_stress = 0.5 * (m.stress_bottom + m.stress_top);
     m.lateral_stress = 0.5 * (m.stress_left + m.stress_right);
     m.deviator = m.axial_stress - m.lateral_stress;
+    m.load = m.deviator;
   } else if (p.size() > 0) {
     Vec2 lo = p.pos[0], hi = p.pos[0];
     for (size_t i = 0; i < p.size(); ++i) {
@@ -138,6 +192,12 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
   m.unbalanced_ratio = (ncontacts > 0 && cs.sum_force > 0)
                            ? (unbalanced / double(p.size())) / (cs.sum_force / double(ncontacts))
                            : 1.0;  // nothing touches: not an equilibrium
+  return m;
+}
+
+Measures measure(const Simulation& sim, const StrainReference& ref, const std::vector<Controller*>& controllers) {
+  Measures m = measure(sim, ref);
+  for (const Controller* c : controllers) c->annotate(sim.scene, m);
   return m;
 }
 

@@ -2,14 +2,21 @@
 // What a run measures at a record or check step: boundary strains and stresses, the average stress tensor
 // from contacts, coordination, energies and the unbalanced-force ratio.
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "framework/simulation.hpp"
 
 namespace rockdem {
 
+// The state strains are measured from. A free side (no wall) is followed through the discs that formed it
+// at the reference: the outermost disc of each slice two radii thick, the same discs all phase long. Slicing
+// afresh at every measurement would let a disc that crosses a slice boundary by a nanometre change a slice's
+// width by a diameter.
 struct StrainReference {
   double width = 0, height = 0;
   bool valid = false;
+  std::vector<uint32_t> left, right, bottom, top;  // the followed discs, pairwise (left[k] with right[k])
   static StrainReference of(const Scene& s);
 };
 
@@ -19,6 +26,9 @@ struct Measures {
   double axial_strain = 0, lateral_strain = 0, volumetric_strain = 0;  // compression positive
   double stress_left = 0, stress_right = 0, stress_bottom = 0, stress_top = 0;  // compression positive, Pa
   double axial_stress = 0, lateral_stress = 0, deviator = 0;
+  // The load whose peak a stop rule watches and a report calls the strength: the deviator in compression,
+  // the tensile stress (positive) in direct tension.
+  double load = 0;
   double sxx = 0, syy = 0, sxy = 0;  // average stress tensor from contacts, compression positive
   size_t contacts = 0, wall_contacts = 0;
   double coordination = 0;
@@ -45,5 +55,7 @@ double wall_stress(const Scene& s, int wall, const Extent& e);
 double wall_stress(const Scene& s, int wall);
 
 Measures measure(const Simulation& sim, const StrainReference& ref);
+// The same, completed by the controllers that act as boundaries without walls (grips, membranes).
+Measures measure(const Simulation& sim, const StrainReference& ref, const std::vector<Controller*>& controllers);
 
 }  // namespace rockdem

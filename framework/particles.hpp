@@ -2,6 +2,7 @@
 // The particle store: one plain array per property, indexed by particle. Positions, velocities and forces are
 // arrays of 2-vectors because every contact reads both components together.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "framework/vec.hpp"
@@ -37,8 +38,11 @@ struct Particles {
     radius[n] = r;
   }
 
-  // Reorders every array by `order` (new index k takes old index order[k]).
+  // Reorders every array by `order` (new index k takes old index order[k]); a shorter `order` keeps only those.
   void permute(const std::vector<uint32_t>& order);
 };
+
+// FNV-1a over the bits of positions and radii, as 16 hex digits.
+std::string state_hash(const Particles& p);
 
 }  // namespace rockdem

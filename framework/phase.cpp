@@ -14,7 +14,7 @@ ParamTable StopRule::table() {
   t.integer("steps", "stop after this many steps of the phase").optional().min(1);
   t.number("time", units::time, "stop after this much simulated time").optional().above(0);
   t.number("axial_strain", units::none, "stop when the axial strain (compression positive) reaches this").optional();
-  t.number("peak_drop", units::none, "stop when the deviatoric stress fell this fraction below its peak").optional().above(0).below(1);
+  t.number("peak_drop", units::none, "stop when the load (deviatoric stress; tensile stress under grips) fell this fraction below its peak").optional().above(0).below(1);
   t.number("equilibrium", units::none, "stop when mean unbalanced / mean contact force is below this").optional().above(0).below(1);
   t.number("servo_tolerance", units::none, "with equilibrium: servo walls within this relative stress error").def(0.01).above(0);
   t.integer("max_steps", "hard limit on the phase's steps").def(int64_t(10'000'000)).min(1);
@@ -54,7 +54,8 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     for (Controller* c : controllers) c->begin(scene);
   } else {
     sim.invalidate_neighbors();  // the saved time step stays; only the candidate lists are rebuilt
-    for (Controller* c : controllers) c->resume(scene);
+    for (size_t k = 0; k < controllers.size(); ++k)
+      controllers[k]->resume(scene, k < resume->controller_state.size() ? resume->controller_state[k] : std::vector<double>{});
   }
   const StrainReference ref = resume ? resume->ref : StrainReference::of(scene);
   const uint64_t start_step = resume ? resume->start_step : scene.step;
@@ -66,14 +67,14 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     sim.log.line(os.str());
   }
   if (hooks.progress) hooks.progress->begin_phase(phase.name);
-  if (phase.script) phase.script->begin(sim, controllers, measure(sim, ref));
+  if (phase.script) phase.script->begin(sim, controllers, measure(sim, ref, controllers));
 
   const StopRule& stop = phase.stop;
   const bool needs_measures = stop.axial_strain || stop.peak_drop || stop.equilibrium;
   double peak = resume ? resume->peak : -1e300;
   double measured_fraction = -1, first_ratio = -1;  // progress estimates from the last check
   PhaseOutcome out;
-  Measures m = measure(sim, ref);
+  Measures m = measure(sim, ref, controllers);
   if (!resume)
     for (Recorder* r : hooks.recorders) r->record(sim, phase.name, m);
 
@@ -85,10 +86,10 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     const bool check_now = n % stop.check_every == 0;
     const bool script_now = phase.script && n % phase.script->every() == 0;
     const auto t_script = script_now ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
-    if (record_now || script_now || (check_now && needs_measures)) m = measure(sim, ref);
+    if (record_now || script_now || (check_now && needs_measures)) m = measure(sim, ref, controllers);
     bool script_done = false;
     if (script_now) {
-      peak = std::max(peak, m.deviator);
+      peak = std::max(peak, m.load);
       script_done = phase.script->update(sim, controllers, m, peak);
       // What scripting costs: its call and the measurements it needed (unless a recorder needed them too).
       sim.script_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_script).count();
@@ -108,12 +109,14 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     if (check_now && needs_measures) {
       measured_fraction = -1;
       if (stop.axial_strain) {
+        // A negative limit is an extension (direct tension): reached from above.
         measured_fraction = std::max(measured_fraction, m.axial_strain / *stop.axial_strain);
-        if (m.axial_strain >= *stop.axial_strain) reason = "axial strain reached";
+        if (*stop.axial_strain >= 0 ? m.axial_strain >= *stop.axial_strain : m.axial_strain <= *stop.axial_strain)
+          reason = "axial strain reached";
       }
       if (stop.peak_drop) {
-        peak = std::max(peak, m.deviator);
-        if (peak > 0 && m.deviator <= (1 - *stop.peak_drop) * peak) reason = "stress fell below the peak";
+        peak = std::max(peak, m.load);
+        if (peak > 0 && m.load <= (1 - *stop.peak_drop) * peak) reason = "load fell below its peak";
       }
       if (stop.equilibrium && m.unbalanced_ratio > 0) {
         // Progress toward equilibrium on a log scale: the ratio falls roughly exponentially.
@@ -133,8 +136,11 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
       out.reached_limit = true;
     }
     if (hooks.progress && (n & 255) == 0) hooks.progress->update(n, std::clamp(fraction, -1.0, 1.0));
-    if (hooks.checkpoint && hooks.checkpoint_every && n % hooks.checkpoint_every == 0 && reason.empty())
-      hooks.checkpoint(phase, PhaseProgress{start_step, start_time, ref, peak});
+    if (hooks.checkpoint && hooks.checkpoint_every && n % hooks.checkpoint_every == 0 && reason.empty()) {
+      PhaseProgress pr{start_step, start_time, ref, peak, {}};
+      for (Controller* c : controllers) pr.controller_state.push_back(c->state());
+      hooks.checkpoint(phase, pr);
+    }
     if (!reason.empty()) {
       out.steps = n;
       out.reason = reason;
@@ -147,7 +153,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     std::fill(p.vel.begin(), p.vel.end(), Vec2::Zero());
     std::fill(p.omega.begin(), p.omega.end(), 0.0);
   }
-  out.last = measure(sim, ref);
+  out.last = measure(sim, ref, controllers);
   // Each recorder also gets the phase's last state, unless it was just recorded.
   for (Recorder* r : hooks.recorders)
       if (out.steps % r->interval() != 0) r->record(sim, phase.name, out.last);

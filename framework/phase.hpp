@@ -64,6 +64,7 @@ struct PhaseProgress {
   double start_time = 0;
   StrainReference ref;
   double peak = -1e300;
+  std::vector<std::vector<double>> controller_state;  // Controller::state() of each of the phase's controllers
 };
 
 struct PhaseHooks {

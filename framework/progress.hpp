@@ -14,6 +14,7 @@ class Progress {
   // fraction in [0, 1] when the stop condition allows an estimate, negative otherwise.
   void update(uint64_t phase_step, double fraction);
   void end_phase(uint64_t phase_step, const std::string& reason);
+  bool enabled() const { return enabled_; }
 
  private:
   bool enabled_, tty_;

@@ -21,6 +21,8 @@ ParamTable common_top_table() {
   t.string("rockdem_version", "version that wrote a resolved configuration (informational)").optional();
   t.block("material", "particle material").optional();
   t.block("contact_law", "law of particle–particle contacts: name and its parameters");
+  t.block("vars", "named values used as $name anywhere in the scenario (vary them with --set vars.name=...)").optional();
+  t.string("law", "a law parameter set: laws/NAME.yaml beside the scenario supplies contact_law (keys set here win)").optional();
   return t;
 }
 
@@ -305,6 +307,21 @@ std::string Scenario::resolved_yaml() const {
          em.c_str() + "\n";
 }
 
+std::vector<std::string> Scenario::final_walls() const {
+  std::vector<std::string> walls = packer_->wall_names();
+  for (const Phase& ph : phases_)
+    for (const auto& m : ph.modifiers)
+      for (const auto& w : m->removed_walls()) std::erase(walls, w);
+  return walls;
+}
+
+std::vector<std::string> Scenario::saved_files() const {
+  std::vector<std::string> out;
+  for (const Phase& ph : phases_)
+    if (!ph.save_specimen.empty()) out.push_back(ph.save_specimen);
+  return out;
+}
+
 RunResult Scenario::run(const RunOptions& opt) { return run_from(opt, false); }
 
 RunResult Scenario::resume(const RunOptions& opt) { return run_from(opt, true); }
@@ -333,6 +350,10 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
   sim.log.line("rockdem " + std::string(ROCKDEM_VERSION) + ": scenario " + name_ + " (" + root_.source().file +
                "), seed " + std::to_string(sim.seed));
   Progress progress(!opt.quiet);
+  *ctx_.specimen_cache = !opt.specimen_cache.empty() ? opt.specimen_cache
+                         : !opt.out_dir.empty()      ? std::filesystem::path(opt.out_dir).parent_path().string()
+                                                     : std::string("runs");
+  if (ctx_.specimen_cache->empty()) *ctx_.specimen_cache = ".";
   sim.threads = opt.threads;
   sim.scene.group_names = *ctx_.groups;
   sim.scene.thickness = ctx_.thickness;
@@ -354,6 +375,21 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
       resume_at.ref.height = saved.at("ref_height");
       resume_at.ref.valid = saved.at("ref_valid") != 0;
       resume_at.peak = saved.at("peak");
+      std::pair<const char*, std::vector<uint32_t>*> followed[4] = {{"ref_left:", &resume_at.ref.left},
+                                                                     {"ref_right:", &resume_at.ref.right},
+                                                                     {"ref_bottom:", &resume_at.ref.bottom},
+                                                                     {"ref_top:", &resume_at.ref.top}};
+      for (auto& [prefix, list] : followed)
+        for (size_t i = 0; saved.count(prefix + std::to_string(i)); ++i) list->push_back(uint32_t(saved.at(prefix + std::to_string(i))));
+      // "controller:C:I" attributes, in order (std::map sorts "10" before "2": place them by index).
+      for (const auto& [k, v] : saved)
+        if (k.starts_with("controller:")) {
+          const size_t colon = k.find(':', 11);
+          const size_t c = std::stoul(k.substr(11, colon - 11)), i = std::stoul(k.substr(colon + 1));
+          if (resume_at.controller_state.size() <= c) resume_at.controller_state.resize(c + 1);
+          if (resume_at.controller_state[c].size() <= i) resume_at.controller_state[c].resize(i + 1);
+          resume_at.controller_state[c][i] = v;
+        }
       sim.log.line("resumed from checkpoint.h5 at step " + std::to_string(sim.scene.step) + ", phase " +
                    phases_.at(first_phase).name);
       packing_contacts_.reset();
@@ -370,9 +406,10 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
       sim.log.line("packing used the packing_contact_law overrides; contact state restarts with the scenario's law");
     }
     sim.prepare();
+    if (!resuming) sim.specimen_hash = state_hash(sim.scene.particles);
     sim.log.line("specimen: " + packer_->describe() + ", " + std::to_string(sim.scene.particles.size()) +
                  " particles, " + std::to_string(sim.scene.walls.size()) + " walls, law " +
-                 sim.contacts->law_name());
+                 sim.contacts->law_name() + ", specimen hash " + sim.specimen_hash);
     for (auto& st : sim.stage_times()) st.seconds = 0;
     PhaseHooks hooks;
     for (auto& r : recorders_) hooks.recorders.push_back(r.get());
@@ -389,6 +426,13 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
           {"phase", double(&ph - phases_.data())}, {"start_step", double(pr.start_step)}, {"start_time", pr.start_time},
           {"ref_width", pr.ref.width}, {"ref_height", pr.ref.height}, {"ref_valid", pr.ref.valid ? 1.0 : 0.0},
           {"peak", pr.peak}};
+      const std::pair<const char*, const std::vector<uint32_t>*> followed[4] = {
+          {"ref_left:", &pr.ref.left}, {"ref_right:", &pr.ref.right}, {"ref_bottom:", &pr.ref.bottom}, {"ref_top:", &pr.ref.top}};
+      for (const auto& [prefix, list] : followed)
+        for (size_t i = 0; i < list->size(); ++i) progress_attrs[prefix + std::to_string(i)] = double((*list)[i]);
+      for (size_t c = 0; c < pr.controller_state.size(); ++c)
+        for (size_t i = 0; i < pr.controller_state[c].size(); ++i)
+          progress_attrs["controller:" + std::to_string(c) + ":" + std::to_string(i)] = pr.controller_state[c][i];
       for (auto& r : recorders_)
         if (!r->stream_name().empty()) progress_attrs["bytes:" + r->stream_name()] = double(r->stream_bytes());
       save_state(checkpoint, sim, progress_attrs);

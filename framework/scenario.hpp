@@ -15,6 +15,9 @@ struct RunOptions {
   std::string out_dir;  // empty: write nothing (bench)
   bool quiet = false;
   int threads = 1;
+  // Where specimens built by other scenarios (`packer: load, scenario: ...`) are cached; default: the folder
+  // that holds the run folder, so the runs of a suite share them.
+  std::string specimen_cache;
 };
 
 struct RunResult {
@@ -38,6 +41,11 @@ class Scenario {
   RunResult resume(const RunOptions& options);
 
   const std::string& name() const { return name_; }
+  // The walls the scenario ends with (the packer's, less those a remove_walls took away) and the groups it fills.
+  std::vector<std::string> final_walls() const;
+  std::vector<std::string> filled_groups() const { return *ctx_.groups_filled; }
+  // The state files its phases save (save_specimen).
+  std::vector<std::string> saved_files() const;
   Simulation& simulation() { return *sim_; }
 
  private:

@@ -92,7 +92,8 @@ Marked marked_stresses(const Curve& c, const Elastic& e, double tolerance) {
         break;
       }
   }
-  m.sigma_ci_strain = c.axial_stress[ici];
+  // No drop below the plateau before the peak: the strain shows no crack initiation (it is reported absent).
+  m.sigma_ci_strain = drop > 0 ? c.axial_stress[ici] : -1;
   // From the bonds: the first stress at which breaks exceed 1 % of those at the peak (at least 3).
   if (!c.cracks.empty()) {
     const double threshold = std::max(3.0, 0.01 * c.cracks[ip]);
@@ -102,10 +103,19 @@ Marked marked_stresses(const Curve& c, const Elastic& e, double tolerance) {
         break;
       }
   }
+  // The stage bound: from the strain when it shows one, else from the bonds.
+  if (m.sigma_ci_strain < 0 && m.sigma_ci_cracks >= 0)
+    for (size_t k = icc; k <= ip; ++k)
+      if (c.axial_stress[k] >= m.sigma_ci_cracks) {
+        ici = k;
+        break;
+      }
+  if (ici > icd) ici = icd;
+  const double sigma_ci_stage = c.axial_stress[ici];
   auto strain_at = [&](size_t k) { return c.axial_strain[k]; };
   m.stages = {Stage{"crack closure", 0, m.sigma_cc, 0, strain_at(icc)},
-              Stage{"linear elastic", m.sigma_cc, m.sigma_ci_strain, strain_at(icc), strain_at(ici)},
-              Stage{"stable crack growth", m.sigma_ci_strain, m.sigma_cd, strain_at(ici), strain_at(icd)},
+              Stage{"linear elastic", m.sigma_cc, sigma_ci_stage, strain_at(icc), strain_at(ici)},
+              Stage{"stable crack growth", sigma_ci_stage, m.sigma_cd, strain_at(ici), strain_at(icd)},
               Stage{"unstable crack growth", m.sigma_cd, m.peak, strain_at(icd), strain_at(ip)},
               Stage{"post-peak", m.peak, c.axial_stress.back(), strain_at(ip), c.axial_strain.back()}};
   return m;

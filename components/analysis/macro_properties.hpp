@@ -32,7 +32,7 @@ struct Stage {
 struct Marked {
   double peak = 0, peak_strain = 0;
   double sigma_cc = 0;          // crack closure: end of the initial stiffening (tangent modulus reaches 95 % of E)
-  double sigma_ci_strain = 0;   // crack initiation: the crack volumetric strain leaves its plateau (its median over the elastic window)
+  double sigma_ci_strain = -1;  // crack initiation: the crack volumetric strain leaves its plateau (its median over the elastic window); −1: not seen
   double sigma_ci_cracks = -1;  // crack initiation from the onset of sustained bond breakage (−1: no crack data)
   double sigma_cd = 0;          // crack damage: reversal of the volumetric strain
   std::array<Stage, 5> stages;

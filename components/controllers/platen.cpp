@@ -32,7 +32,7 @@ class Platen final : public Controller {
     for (int w : walls_) scene.walls[w].velocity = speed_ * scene.walls[w].inward;
   }
   // The speed the walls were saved with (a strain rate was turned into a speed at the phase's start).
-  void resume(Scene& scene) override {
+  void resume(Scene& scene, const std::vector<double>&) override {
     walls_ = resolve_walls(scene, names_, where_);
     const Wall& w = scene.walls[walls_[0]];
     speed_ = w.velocity.dot(w.inward);

@@ -4,10 +4,14 @@ namespace rockdem {
 
 void register_platen(Catalog& c);
 void register_servo_wall(Catalog& c);
+void register_grip(Catalog& c);
+void register_membrane(Catalog& c);
 
 void register_controllers(Catalog& c) {
   register_platen(c);
   register_servo_wall(c);
+  register_grip(c);
+  register_membrane(c);
 }
 
 }  // namespace rockdem

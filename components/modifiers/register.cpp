@@ -5,11 +5,13 @@ namespace rockdem {
 void register_bond_installer(Catalog& c);
 void register_group(Catalog& c);
 void register_remove_walls(Catalog& c);
+void register_carve(Catalog& c);
 
 void register_modifiers(Catalog& c) {
   register_bond_installer(c);
   register_group(c);
   register_remove_walls(c);
+  register_carve(c);
 }
 
 }  // namespace rockdem

@@ -27,6 +27,7 @@ class RemoveWalls final : public Modifier {
     sim.log.line(os.str());
   }
   std::string describe() const override { return "remove walls"; }
+  std::vector<std::string> removed_walls() const override { return names_; }
 
  private:
   std::vector<std::string> names_;

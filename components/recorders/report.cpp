@@ -1,7 +1,9 @@
-// `report`: the macro properties of a compression test, from the phase that loads the specimen — E and ν
-// (the rule is stated), the peak (UCS when unconfined), the marked stresses σ_cc, σ_ci (from the crack
-// volumetric strain, and independently from the onset of bond breakage), σ_cd, the five stages, bond breaks by
-// mode — to report.json (SI values) and report.md.
+// `report`: the macro properties of a lab test, from the phase that loads the specimen, to report.json (SI
+// values), report.md, report.svg and curve.csv. Compression: E and ν (the rule is stated), the peak (UCS when
+// unconfined), the marked stresses σ_cc, σ_ci (from the crack volumetric strain, and independently from the
+// onset of bond breakage), σ_cd, the five stages, the top/bottom platen stress ratio at the peak. Direct
+// tension: the tensile strength, E and ν in tension. Brazilian: σ_t = 2P/(πDt). Bond breaks by mode for all.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,24 +18,44 @@ namespace rockdem {
 
 namespace {
 
+enum class Test { compression, tension, brazilian };
+
 class Report final : public Recorder {
  public:
-  Report(std::string phase, uint64_t every, double lo, double hi) : phase_(std::move(phase)), every_(every), lo_(lo), hi_(hi) {}
+  Report(std::string phase, Test test, uint64_t every, double lo, double hi)
+      : phase_(std::move(phase)), test_(test), every_(every), lo_(lo), hi_(hi) {}
   uint64_t interval() const override { return every_; }
   void begin(const RunContext& ctx) override { dir_ = ctx.run_dir; }
 
   void record(const Simulation& sim, const std::string& phase, const Measures& m) override {
     if (phase != phase_) return;
+    const Scene& s = sim.scene;
     if (curve_.axial_stress.empty()) {
       law_ = sim.contacts->law_name();
-      hash_ = specimen_hash(sim.scene.particles);
+      hash_ = sim.specimen_hash;
       confining_ = m.lateral_stress;
       first_event_ = sim.events.size();
+      particles_ = s.particles.size();
+      thickness_ = s.thickness;
+      // The disc's diameter across the loading direction (its full extent, not the sliced mean width).
+      double lo = 1e300, hi = -1e300;
+      for (size_t i = 0; i < s.particles.size(); ++i)
+        lo = std::min(lo, s.particles.pos[i].x() - s.particles.radius[i]),
+        hi = std::max(hi, s.particles.pos[i].x() + s.particles.radius[i]);
+      diameter_ = hi - lo;
     }
-    curve_.axial_strain.push_back(m.axial_strain);
-    curve_.lateral_strain.push_back(m.lateral_strain);
-    curve_.axial_stress.push_back(m.axial_stress);
+    // Tension is analysed as a compression curve of the opposite sign: E, ν and the peak come out alike.
+    const double sign = test_ == Test::tension ? -1 : 1;
+    curve_.axial_strain.push_back(sign * m.axial_strain);
+    curve_.lateral_strain.push_back(sign * m.lateral_strain);
+    curve_.axial_stress.push_back(test_ == Test::tension ? m.load : m.axial_stress);
     curve_.cracks.push_back(double(sim.events.size() - first_event_));
+    platen_ratio_.push_back(m.stress_bottom != 0 ? m.stress_top / m.stress_bottom : 0);
+    double load = 0;  // Brazilian: the mean platen force P
+    if (test_ == Test::brazilian && s.box.has_platens())
+      load = 0.5 * (std::abs(s.walls[s.box.top].force.dot(s.walls[s.box.top].inward)) +
+                    std::abs(s.walls[s.box.bottom].force.dot(s.walls[s.box.bottom].inward)));
+    platen_force_.push_back(load);
   }
 
   void finish(const Simulation& sim) override {
@@ -43,38 +65,18 @@ class Report final : public Recorder {
     std::ostringstream json, md;
     json.precision(10);
     md.precision(4);
-    json << "{\n  \"law\": \"" << law_ << "\",\n  \"specimen_hash\": \"" << hash_ << "\",\n  \"phase\": \"" << phase_
-         << "\",\n  \"confining_stress\": " << confining_ << ",\n";
-    md << "# Report: phase " << phase_ << "\n\nlaw `" << law_ << "`, specimen hash `" << hash_ << "`\n\n";
+    const char* test_name = test_ == Test::compression ? "compression" : test_ == Test::tension ? "direct_tension" : "brazilian";
+    json << "{\n  \"test\": \"" << test_name << "\",\n  \"law\": \"" << law_ << "\",\n  \"specimen_hash\": \"" << hash_
+         << "\",\n  \"particles\": " << particles_ << ",\n  \"phase\": \"" << phase_ << "\",\n";
+    md << "# Report: " << test_name << " (phase " << phase_ << ")\n\nlaw `" << law_ << "`, " << particles_
+       << " particles, specimen hash `" << hash_ << "`\n\n| property | value |\n|---|---|\n";
     try {
-      const analysis::Elastic e = analysis::elastic_properties(curve_, lo_, hi_);
-      const analysis::Marked mk = analysis::marked_stresses(curve_, e);
-      const bool unconfined = std::abs(confining_) < 1e-3 * mk.peak;
-      json << "  \"young_modulus\": " << e.young_modulus << ",\n  \"poisson_ratio\": " << e.poisson_ratio
-           << ",\n  \"elastic_rule\": \"" << e.rule << "\",\n  \"peak_stress\": " << mk.peak << ",\n";
-      if (unconfined) json << "  \"ucs\": " << mk.peak << ",\n";
-      json << "  \"peak_strain\": " << mk.peak_strain << ",\n  \"sigma_cc\": " << mk.sigma_cc << ",\n  \"sigma_ci\": "
-           << mk.sigma_ci_strain << ",\n  \"sigma_ci_bond_breakage\": " << mk.sigma_ci_cracks << ",\n  \"sigma_cd\": "
-           << mk.sigma_cd << ",\n  \"stages\": [";
-      for (size_t k = 0; k < mk.stages.size(); ++k) {
-        const auto& s = mk.stages[k];
-        json << (k ? ", " : "") << "{\"name\": \"" << s.name << "\", \"stress_from\": " << s.stress_from
-             << ", \"stress_to\": " << s.stress_to << ", \"strain_from\": " << s.strain_from << ", \"strain_to\": " << s.strain_to << "}";
-      }
-      json << "],\n";
-      md << "| property | value |\n|---|---|\n| E | " << e.young_modulus / 1e9 << " GPa |\n| ν | " << e.poisson_ratio
-         << " |\n| " << (unconfined ? "UCS" : "peak stress") << " | " << mk.peak / 1e6 << " MPa |\n| σ_cc | "
-         << mk.sigma_cc / 1e6 << " MPa |\n| σ_ci (crack volumetric strain) | " << mk.sigma_ci_strain / 1e6
-         << " MPa |\n| σ_ci (onset of bond breakage) | " << (mk.sigma_ci_cracks >= 0 ? std::to_string(mk.sigma_ci_cracks / 1e6) + " MPa" : "-")
-         << " |\n| σ_cd (volumetric strain reversal) | " << mk.sigma_cd / 1e6 << " MPa |\n| confining stress | "
-         << confining_ / 1e6 << " MPa |\n\nE and ν: " << e.rule << ".\n\n| stage | stress from–to (MPa) | axial strain from–to |\n|---|---|---|\n";
-      for (const auto& s : mk.stages)
-        md << "| " << s.name << " | " << s.stress_from / 1e6 << " – " << s.stress_to / 1e6 << " | " << s.strain_from << " – " << s.strain_to << " |\n";
-      md << "\n![stress–strain curves and bond breaks](report.svg)\n";
-      write_picture(mk);
+      if (test_ == Test::brazilian) brazilian(json, md);
+      else if (test_ == Test::tension) tension(json, md);
+      else compression(json, md);
     } catch (const std::exception& ex) {
       json << "  \"error\": \"" << ex.what() << "\",\n";
-      md << "The curve could not be analysed: " << ex.what() << "\n";
+      md << "\nThe curve could not be analysed: " << ex.what() << "\n";
     }
     json << "  \"bonds_broken\": {";
     md << "\n| bond breaks | count |\n|---|---|\n";
@@ -83,11 +85,86 @@ class Report final : public Recorder {
       md << "| " << break_mode_name(BreakMode(k)) << " | " << by_mode[k] << " |\n";
     }
     json << "}\n}\n";
+    write_curve();
     write(dir_ + "/report.json", json.str());
     write(dir_ + "/report.md", md.str());
   }
 
  private:
+  void compression(std::ostringstream& json, std::ostringstream& md) const {
+    const analysis::Elastic e = analysis::elastic_properties(curve_, lo_, hi_);
+    const analysis::Marked mk = analysis::marked_stresses(curve_, e);
+    const bool unconfined = std::abs(confining_) < 1e-3 * mk.peak;
+    const size_t ip = peak_index();
+    json << "  \"confining_stress\": " << confining_ << ",\n  \"young_modulus\": " << e.young_modulus
+         << ",\n  \"poisson_ratio\": " << e.poisson_ratio << ",\n  \"elastic_rule\": \"" << e.rule
+         << "\",\n  \"peak_stress\": " << mk.peak << ",\n";
+    if (unconfined) json << "  \"ucs\": " << mk.peak << ",\n";
+    json << "  \"peak_strain\": " << mk.peak_strain << ",\n  \"platen_stress_ratio_at_peak\": " << platen_ratio_[ip]
+         << ",\n  \"sigma_cc\": " << mk.sigma_cc << ",\n  \"sigma_ci\": " << (mk.sigma_ci_strain >= 0 ? mk.sigma_ci_strain : mk.sigma_ci_cracks)
+         << ",\n  \"sigma_ci_source\": \"" << (mk.sigma_ci_strain >= 0 ? "crack volumetric strain" : "onset of bond breakage (the strain shows none)")
+         << "\",\n  \"sigma_ci_strain\": " << json_or_null(mk.sigma_ci_strain)
+         << ",\n  \"sigma_ci_bond_breakage\": " << json_or_null(mk.sigma_ci_cracks) << ",\n  \"sigma_cd\": " << mk.sigma_cd
+         << ",\n  \"stages\": [";
+    for (size_t k = 0; k < mk.stages.size(); ++k) {
+      const auto& s = mk.stages[k];
+      json << (k ? ", " : "") << "{\"name\": \"" << s.name << "\", \"stress_from\": " << s.stress_from
+           << ", \"stress_to\": " << s.stress_to << ", \"strain_from\": " << s.strain_from << ", \"strain_to\": " << s.strain_to << "}";
+    }
+    json << "],\n";
+    md << "| E | " << e.young_modulus / 1e9 << " GPa |\n| ν | " << e.poisson_ratio << " |\n| "
+       << (unconfined ? "UCS" : "peak stress σ1") << " | " << mk.peak / 1e6 << " MPa |\n| σ_cc | " << mk.sigma_cc / 1e6
+       << " MPa |\n| σ_ci (crack volumetric strain) | "
+       << (mk.sigma_ci_strain >= 0 ? std::to_string(mk.sigma_ci_strain / 1e6) + " MPa" : "not seen (no departure before the peak)")
+       << " |\n| σ_ci (onset of bond breakage) | "
+       << (mk.sigma_ci_cracks >= 0 ? std::to_string(mk.sigma_ci_cracks / 1e6) + " MPa" : "-")
+       << " |\n| σ_cd (volumetric strain reversal) | " << mk.sigma_cd / 1e6 << " MPa |\n| confining stress σ3 | "
+       << confining_ / 1e6 << " MPa |\n| top / bottom platen stress at the peak (quasi-static check) | " << platen_ratio_[ip]
+       << " |\n\nE and ν: " << e.rule << ".\n\n| stage | stress from–to (MPa) | axial strain from–to |\n|---|---|---|\n";
+    for (const auto& s : mk.stages)
+      md << "| " << s.name << " | " << s.stress_from / 1e6 << " – " << s.stress_to / 1e6 << " | " << s.strain_from << " – "
+         << s.strain_to << " |\n";
+    md << "\n![stress–strain curves and bond breaks](report.svg)\n";
+    write_picture(&mk, "axial stress [MPa]");
+  }
+
+  void tension(std::ostringstream& json, std::ostringstream& md) const {
+    const analysis::Elastic e = analysis::elastic_properties(curve_, lo_, hi_);
+    const size_t ip = peak_index();
+    json << "  \"young_modulus\": " << e.young_modulus << ",\n  \"poisson_ratio\": " << e.poisson_ratio
+         << ",\n  \"elastic_rule\": \"" << e.rule << " (in tension)\",\n  \"tensile_strength\": " << curve_.axial_stress[ip]
+         << ",\n  \"peak_stress\": " << -curve_.axial_stress[ip] << ",\n  \"peak_strain\": " << -curve_.axial_strain[ip] << ",\n";
+    md << "| direct tensile strength | " << curve_.axial_stress[ip] / 1e6 << " MPa |\n| E (tension) | "
+       << e.young_modulus / 1e9 << " GPa |\n| ν (tension) | " << e.poisson_ratio << " |\n| axial strain at the peak | "
+       << -curve_.axial_strain[ip] << " |\n\nE and ν: " << e.rule << ".\n\n![tensile stress and bond breaks](report.svg)\n";
+    write_picture(nullptr, "tensile stress [MPa]");
+  }
+
+  void brazilian(std::ostringstream& json, std::ostringstream& md) const {
+    const size_t ip = size_t(std::max_element(platen_force_.begin(), platen_force_.end()) - platen_force_.begin());
+    const double p = platen_force_[ip];
+    if (!(p > 0)) throw std::runtime_error("the platens carried no load");
+    const double st = analysis::brazilian_strength(p, diameter_, thickness_);
+    json << "  \"tensile_strength\": " << st << ",\n  \"peak_load\": " << p << ",\n  \"diameter\": " << diameter_
+         << ",\n  \"peak_strain\": " << curve_.axial_strain[ip] << ",\n";
+    md << "| Brazilian tensile strength σ_t = 2P/(πDt) | " << st / 1e6 << " MPa |\n| peak load P | " << p / 1e3
+       << " kN |\n| disc diameter D | " << diameter_ * 1e3 << " mm |\n| thickness t | " << thickness_
+       << " m |\n\n![platen stress and bond breaks](report.svg)\n";
+    write_picture(nullptr, "platen stress [MPa]");
+  }
+
+  static std::string json_or_null(double v) {
+    if (v < 0) return "null";
+    std::ostringstream os;
+    os.precision(10);
+    os << v;
+    return os.str();
+  }
+
+  size_t peak_index() const {
+    return size_t(std::max_element(curve_.axial_stress.begin(), curve_.axial_stress.end()) - curve_.axial_stress.begin());
+  }
+
   static void write(const std::string& path, const std::string& text) {
     {
       std::ofstream out(path + ".part");
@@ -95,24 +172,22 @@ class Report final : public Recorder {
     }
     std::filesystem::rename(path + ".part", path);
   }
-  // FNV-1a over the bits of positions and radii: two runs with the same hash started from the same specimen.
-  static std::string specimen_hash(const Particles& p) {
-    uint64_t h = 1469598103934665603ull;
-    auto mix = [&](const void* data, size_t n) {
-      const auto* b = static_cast<const unsigned char*>(data);
-      for (size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
-    };
-    mix(p.pos.data(), p.pos.size() * sizeof(Vec2));
-    mix(p.radius.data(), p.radius.size() * sizeof(double));
-    char buf[20];
-    std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
-    return buf;
+
+  // The analysed curve, so that comparisons and users' own plots read the same points the report used.
+  void write_curve() const {
+    std::ostringstream os;
+    os.precision(10);
+    os << "axial_strain,lateral_strain,stress,bond_breaks\n";
+    for (size_t k = 0; k < curve_.axial_stress.size(); ++k)
+      os << curve_.axial_strain[k] << "," << curve_.lateral_strain[k] << "," << curve_.axial_stress[k] << "," << curve_.cracks[k] << "\n";
+    write(dir_ + "/curve.csv", os.str());
   }
 
-  // Axial stress against axial, lateral and volumetric strain; below it, the cumulative bond breaks; the stage
-  // bounds marked on both.
-  void write_picture(const analysis::Marked& mk) const {
-    svg::Chart curves{"axial stress against strain", "strain [%] (compression positive)", "axial stress [MPa]", {}, {}};
+  // Stress against axial, lateral and volumetric strain; below it, the cumulative bond breaks; the stage
+  // bounds marked on both (compression).
+  void write_picture(const analysis::Marked* mk, const std::string& stress_label) const {
+    svg::Chart curves{"stress against strain", std::string("strain [%] (") + (test_ == Test::tension ? "extension" : "compression") + " positive)",
+                      stress_label, {}, {}};
     svg::Line ax{"axial", {}, {}}, lat{"lateral", {}, {}}, vol{"volumetric", {}, {}};
     svg::Chart breaks{"cumulative bond breaks", "axial strain [%]", "bond breaks", {}, {}};
     svg::Line br{"breaks", {}, {}};
@@ -124,17 +199,24 @@ class Report final : public Recorder {
       br.x.push_back(100 * curve_.axial_strain[k]), br.y.push_back(curve_.cracks[k]);
     }
     curves.lines = {ax, lat, vol};
+    if (test_ == Test::brazilian) curves.lines = {ax};
     breaks.lines = {br};
-    const char* names[4] = {"σcc", "σci", "σcd", "peak"};
-    for (int k = 0; k < 4; ++k) breaks.marks.push_back({100 * mk.stages[size_t(k)].strain_to, names[k]});
+    if (mk) {
+      const char* names[4] = {"σcc", "σci", "σcd", "peak"};
+      for (int k = 0; k < 4; ++k) breaks.marks.push_back({100 * mk->stages[size_t(k)].strain_to, names[k]});
+      for (int k = 0; k < 4; ++k) curves.marks.push_back({100 * mk->stages[size_t(k)].strain_to, names[k]});
+    }
     write(dir_ + "/report.svg", svg::document({curves, breaks}));
   }
 
-  std::string phase_, dir_, law_, hash_;
+  std::string phase_;
+  Test test_;
+  std::string dir_, law_, hash_;
   uint64_t every_;
-  double lo_, hi_, confining_ = 0;
-  size_t first_event_ = 0;
+  double lo_, hi_, confining_ = 0, diameter_ = 0, thickness_ = 1;
+  size_t first_event_ = 0, particles_ = 0;
   analysis::Curve curve_;
+  std::vector<double> platen_ratio_, platen_force_;
 };
 
 }  // namespace
@@ -142,13 +224,15 @@ class Report final : public Recorder {
 void register_report(Catalog& c) {
   ParamTable t;
   t.string("phase", "the phase that loads the specimen (its curves are analysed)");
+  t.choice("test", {"compression", "direct_tension", "brazilian"}, "what the phase is: uniaxial/biaxial compression, direct tension (grips), Brazilian disc").def("compression");
   t.integer("every", "steps between the points of the analysed curves").def(int64_t(50)).min(1);
   t.number("elastic_from", units::none, "E and ν are fitted from this fraction of the peak stress").def(0.3).min(0).below(1);
   t.number("elastic_to", units::none, "… to this fraction").def(0.5).above(0).max(1);
-  c.recorders.add({"report", "macro properties of a compression test: E, ν, peak/UCS, σ_cc, σ_ci, σ_cd, stages, breaks", t,
+  c.recorders.add({"report", "macro properties of a lab test: E, ν, peak/UCS, σ_cc, σ_ci, σ_cd, stages; tensile strength (direct, Brazilian); breaks", t,
                    [](const Params& p, const BuildContext&) -> std::unique_ptr<Recorder> {
                      if (p.num("elastic_from") >= p.num("elastic_to")) p.node("elastic_to").fail("must be above elastic_from");
-                     return std::make_unique<Report>(p.str("phase"), uint64_t(p.integer("every")), p.num("elastic_from"),
+                     const Test test = p.str("test") == "brazilian" ? Test::brazilian : p.str("test") == "direct_tension" ? Test::tension : Test::compression;
+                     return std::make_unique<Report>(p.str("phase"), test, uint64_t(p.integer("every")), p.num("elastic_from"),
                                                      p.num("elastic_to"));
                    }});
 }

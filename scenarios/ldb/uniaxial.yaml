@@ -1,0 +1,22 @@
+# Lac du Bonnet granite, uniaxial compression: the project's main job. The specimen (about 1,900 discs,
+# 31.7 × 63.4 mm) is built once by specimen.yaml and reused; here it is bonded with the law `law` names
+# (laws/jiang_bond.yaml; try --set law=parallel_bond), its side walls are taken away, and the platens close
+# at 0.05 m/s each until the stress has fallen 30 % below the peak. report.md holds E, ν, UCS, σ_cc, σ_ci,
+# σ_cd, the five stages and the bond breaks; report.svg and crack_map.svg are the pictures.
+name: ldb_uniaxial
+law: jiang_bond
+seed: 1
+specimen: {packer: load, scenario: specimen.yaml}
+recorders:
+  - {kind: series, every: 200}
+  - {kind: report, phase: load, every: 50}
+phases:
+  - name: bond
+    modifiers:
+      - {kind: bond_installer, gap: 0.01 mm}     # pairs closer than 1/40 of the smallest radius are bonded
+      - {kind: remove_walls, walls: [left, right]}
+    stop: {equilibrium: 1.0e-3, max_steps: 50000}
+    zero_velocities: true
+  - name: load
+    controllers: [{kind: platen, walls: [top, bottom], velocity: 0.05 m/s}]
+    stop: {peak_drop: 0.3, axial_strain: 0.02}
