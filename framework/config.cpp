@@ -140,7 +140,7 @@ namespace {
 // scenario itself sets inside contact_law (or by --set) wins over the file's, so a calibrated set can be
 // varied one parameter at a time.
 void include_law_file(YAML::Node& root, const std::string& scenario_path, SourceInfo& src) {
-  if (!root["law"].IsDefined()) return;
+  if (!root["law"].IsDefined() || root["suite"].IsDefined()) return;  // a suite hands its law to its tests
   const YAML::Node law = root["law"];
   const std::string where = src.overrides.count("law") ? scenario_path + ": --set law=" + src.overrides.at("law")
                                                         : scenario_path + ":" + std::to_string(law.Mark().line + 1) + ":" +

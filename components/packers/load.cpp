@@ -27,6 +27,7 @@ std::string text_hash(const std::string& text) {
 
 struct Builder {
   std::string scenario_path, state, name, config_hash;
+  std::vector<std::string> sets;  // vars handed to the builder, as --set vars.NAME=value
 };
 
 class LoadSpecimen final : public Packer {
@@ -72,7 +73,7 @@ class LoadSpecimen final : public Packer {
     const std::string part = dir.string() + ".part-" + std::to_string(::getpid());
     std::filesystem::remove_all(part);
     sim.log.line("load: building the specimen with " + builder_->scenario_path + " in " + dir.string());
-    Scenario builder = Scenario::build(ConfigTree::load_file(builder_->scenario_path));
+    Scenario builder = Scenario::build(ConfigTree::load_file(builder_->scenario_path, builder_->sets));
     RunOptions opt;
     opt.out_dir = part;
     opt.quiet = !show_progress;
@@ -102,6 +103,7 @@ void register_load(Catalog& c) {
   t.string("file", "state file written by a run (specimen.h5 or run.h5), relative to the scenario's folder").optional();
   t.string("scenario", "or: the scenario that builds the specimen (run once, then reused from the specimen cache)").optional();
   t.string("state", "with scenario: the file its phase saves (save_specimen)").def("specimen.h5");
+  t.block("vars", "with scenario: values for the builder's vars (specimen size, particle size)").optional();
   t.boolean("reset_clock", "start time and step count from zero").def(true);
   c.packers.add({"load", "a specimen saved by another run, or built once by a specimen scenario and reused; restored bit for bit", t,
                  [](const Params& p, const BuildContext& ctx) -> std::unique_ptr<Packer> {
@@ -111,12 +113,21 @@ void register_load(Catalog& c) {
                      Builder b;
                      b.scenario_path = relative_to(ctx, p.str("scenario"));
                      b.state = p.str("state");
+                     ConfigNode vars = p.block().child("vars");
+                     if (vars.defined()) {
+                       if (!vars.is_map()) vars.fail("expected a map of name: value");
+                       for (const auto& k : vars.keys()) {
+                         YAML::Emitter em;
+                         em << YAML::Flow << vars.child(k).yaml();
+                         b.sets.push_back("vars." + k + "=" + em.c_str());
+                       }
+                     }
                      if (!std::filesystem::is_regular_file(b.scenario_path))
                        p.node("scenario").fail("no such scenario '" + b.scenario_path + "'");
                      // Built (not run) now, so that its errors and the walls and groups it leaves are known before anything runs.
                      Scenario builder = [&] {
                        try {
-                         return Scenario::build(ConfigTree::load_file(b.scenario_path));
+                         return Scenario::build(ConfigTree::load_file(b.scenario_path, b.sets));
                        } catch (const ConfigError& e) {
                          p.node("scenario").fail(std::string("the specimen scenario is invalid: ") + e.what());
                        }

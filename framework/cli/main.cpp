@@ -3,12 +3,14 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "framework/contact_test.hpp"
 #include "framework/errors.hpp"
 #include "framework/scenario.hpp"
+#include "framework/suite.hpp"
 
 using namespace rockdem;
 
@@ -17,6 +19,8 @@ namespace {
 const char* usage =
     "usage:\n"
     "  rockdem run SCENARIO [--out DIR] [--set key.path=value]... [--threads N] [--quiet] [--unsafe-lua]\n"
+    "  rockdem run SUITE [--out DIR] [--set law=NAME]...   a suite file (`suite:`): every test, one table\n"
+    "  rockdem compare SCENARIO|SUITE --laws a,b[,c] [--out DIR] [--set ...]   the same runs once per law, side by side\n"
     "  rockdem check SCENARIO [--set key.path=value]...\n"
     "  rockdem resume RUN_FOLDER [--threads N] [--quiet]   continue a killed run from its checkpoint\n"
     "  rockdem contact TEST [--out DIR] [--set key.path=value]...   two-particle contact test\n"
@@ -25,6 +29,7 @@ const char* usage =
 
 struct Args {
   std::string command, scenario, out, kind;
+  std::vector<std::string> laws;
   std::vector<std::string> sets;
   int threads = 1;
   bool quiet = false, json = false, unsafe_lua = false;
@@ -47,6 +52,12 @@ Args parse_args(int argc, char** argv) {
     };
     if (s == "--out") a.out = value("--out");
     else if (s == "--set") a.sets.push_back(value("--set"));
+    else if (s == "--laws") {
+      std::string v = value("--laws"), item;
+      std::istringstream in(v);
+      while (std::getline(in, item, ','))
+        if (!item.empty()) a.laws.push_back(item);
+    }
     else if (s.starts_with("--set=")) a.sets.push_back(s.substr(6));
     else if (s == "--threads") {
       std::string v = value("--threads");
@@ -165,8 +176,30 @@ int cmd_contact(const Args& a) {
   return 0;
 }
 
+SuiteOptions suite_options(const Args& a) {
+  SuiteOptions o;
+  o.out_dir = a.out;
+  o.sets = a.sets;
+  o.threads = a.threads;
+  o.quiet = a.quiet;
+  return o;
+}
+
+int cmd_compare(const Args& a) {
+  if (a.scenario.empty()) bad_usage("compare needs a scenario or suite file");
+  if (a.laws.size() < 2) bad_usage("compare needs --laws with at least two law names, e.g. --laws jiang_bond,parallel_bond");
+  const std::string dir = run_compare(a.scenario, a.laws, suite_options(a));
+  std::fprintf(stderr, "comparison: %s (compare.md, compare.json, compare.svg, cracks.svg)\n", dir.c_str());
+  return 0;
+}
+
 int cmd_run(const Args& a) {
   if (a.scenario.empty()) bad_usage("run needs a scenario file");
+  if (is_suite_file(a.scenario)) {
+    const std::string dir = run_suite(a.scenario, suite_options(a));
+    std::fprintf(stderr, "suite folder: %s (suite.md, suite.json, suite.svg; one folder per test)\n", dir.c_str());
+    return 0;
+  }
   Scenario sc = Scenario::build(ConfigTree::load_file(a.scenario, a.sets, a.unsafe_lua), a.unsafe_lua);
   RunOptions opt;
   opt.quiet = a.quiet;
@@ -192,7 +225,8 @@ int main(int argc, char** argv) {
     if (a.command == "run") return cmd_run(a);
     if (a.command == "check") {
       if (a.scenario.empty()) bad_usage("check needs a scenario file");
-      Scenario::build(ConfigTree::load_file(a.scenario, a.sets, a.unsafe_lua), a.unsafe_lua);
+      if (is_suite_file(a.scenario)) check_suite(a.scenario, a.sets);
+      else Scenario::build(ConfigTree::load_file(a.scenario, a.sets, a.unsafe_lua), a.unsafe_lua);
       std::printf("%s: ok\n", a.scenario.c_str());
       return 0;
     }
@@ -211,6 +245,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (a.command == "bench") return cmd_bench(a);
+    if (a.command == "compare") return cmd_compare(a);
     if (a.command == "--help" || a.command == "-h" || a.command == "help") {
       std::printf("%s", usage);
       return 0;

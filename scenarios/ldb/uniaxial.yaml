@@ -5,8 +5,12 @@
 # σ_cd, the five stages and the bond breaks; report.svg and crack_map.svg are the pictures.
 name: ldb_uniaxial
 law: jiang_bond
+targets: lac_du_bonnet.yaml
 seed: 1
-specimen: {packer: load, scenario: specimen.yaml}
+vars:
+  r_min: 0.4 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
+  r_max: 0.664 mm
+specimen: {packer: load, scenario: specimen.yaml, vars: {r_min: $r_min, r_max: $r_max}}
 recorders:
   - {kind: series, every: 200}
   - {kind: report, phase: load, every: 50}

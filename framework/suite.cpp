@@ -1,0 +1,557 @@
+#include "framework/suite.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+#include "components/analysis/macro_properties.hpp"
+#include "framework/config.hpp"
+#include "framework/errors.hpp"
+#include "framework/scenario.hpp"
+#include "framework/svg_plot.hpp"
+
+namespace rockdem {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TestEntry {
+  std::string name, scenario;
+  std::vector<std::string> sets;
+};
+
+struct SuiteSpec {
+  std::string name, law, targets, description, folder;
+  std::vector<TestEntry> tests;
+};
+
+// What one test left: its report, its wall time, or why it failed.
+struct TestResult {
+  std::string name, dir, error;
+  YAML::Node report;
+  double seconds = 0;
+};
+
+// The properties a suite (or a single test) yields, by the keys of the targets file.
+using Properties = std::map<std::string, double>;
+
+std::string flow(const YAML::Node& n) {
+  YAML::Emitter em;
+  em << YAML::Flow << n;
+  return em.c_str();
+}
+
+ParamTable suite_table() {
+  ParamTable t;
+  t.string("suite", "suite name (its folder is runs/NAME)");
+  t.string("description", "free text").optional();
+  t.string("law", "law parameter set handed to every test (laws/NAME.yaml beside the tests)");
+  t.string("targets", "lab figures the results are tabled against, relative to the suite").optional();
+  t.block_list("tests", "the tests: {name, scenario, vars: {...}, set: [key=value, ...]}");
+  return t;
+}
+
+ParamTable test_table() {
+  ParamTable t;
+  t.string("name", "test name (its subfolder)");
+  t.string("scenario", "the test's scenario, relative to the suite");
+  t.block("vars", "values for the scenario's vars (e.g. confining: 10 MPa)").optional();
+  t.string_list("set", "further overrides, as with --set").def_list({});
+  return t;
+}
+
+SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& sets) {
+  // Only `law=` applies to the suite file itself; every --set is handed on to the tests.
+  std::vector<std::string> own;
+  for (const auto& s : sets)
+    if (s.starts_with("law=")) own.push_back(s);
+  ConfigNode root = ConfigTree::load_file(path, own);
+  Params p = suite_table().read(root);
+  SuiteSpec spec;
+  spec.name = p.str("suite");
+  spec.law = p.str("law");
+  spec.folder = fs::path(path).parent_path().string();
+  if (p.has("description")) spec.description = p.str("description");
+  if (p.has("targets")) {
+    spec.targets = (fs::path(spec.folder) / p.str("targets")).string();
+    if (!fs::is_regular_file(spec.targets)) p.node("targets").fail("no such targets file '" + spec.targets + "'");
+  }
+  ConfigNode tests = root.child("tests");
+  if (tests.size() == 0) tests.fail("a suite needs at least one test");
+  for (size_t k = 0; k < tests.size(); ++k) {
+    Params tp = test_table().read(tests.at(k));
+    TestEntry e;
+    e.name = tp.str("name");
+    for (const auto& other : spec.tests)
+      if (other.name == e.name) tp.node("name").fail("two tests are named '" + e.name + "'");
+    e.scenario = (fs::path(spec.folder) / tp.str("scenario")).string();
+    if (!fs::is_regular_file(e.scenario)) tp.node("scenario").fail("no such scenario '" + e.scenario + "'");
+    e.sets = tp.list("set");
+    ConfigNode vars = tests.at(k).child("vars");
+    if (vars.defined()) {
+      if (!vars.is_map()) vars.fail("expected a map of name: value");
+      for (const auto& v : vars.keys()) e.sets.push_back("vars." + v + "=" + flow(vars.child(v).yaml()));
+    }
+    e.sets.push_back("law=" + spec.law);
+    for (const auto& s : sets) e.sets.push_back(s);
+    spec.tests.push_back(e);
+  }
+  return spec;
+}
+
+void write_whole(const std::string& path, const std::string& text) {
+  {
+    std::ofstream out(path + ".part");
+    out << text;
+    if (!out) throw SimulationError(path + ": cannot write");
+  }
+  fs::rename(path + ".part", path);
+}
+
+double get(const YAML::Node& n, const char* key) {
+  return n && n[key] && n[key].IsScalar() && n[key].Scalar() != "null" ? n[key].as<double>() : std::nan("");
+}
+
+bool is_test(const YAML::Node& report, const char* test) {
+  return report && report["test"] && report["test"].Scalar() == test;
+}
+
+// The macro properties of a set of tests, named as in the targets file.
+Properties properties_of(const std::vector<TestResult>& results, std::vector<std::pair<double, double>>* peaks = nullptr) {
+  Properties p;
+  std::vector<std::pair<double, double>> envelope;
+  for (const auto& r : results) {
+    const YAML::Node& rep = r.report;
+    if (!rep || rep["error"]) continue;
+    if (is_test(rep, "compression")) {
+      const double s3 = get(rep, "confining_stress"), s1 = get(rep, "peak_stress");
+      if (std::isfinite(s1)) envelope.push_back({s3, s1});
+      if (rep["ucs"] && !p.count("ucs")) {
+        p["ucs"] = get(rep, "ucs");
+        p["young_modulus"] = get(rep, "young_modulus");
+        p["poisson_ratio"] = get(rep, "poisson_ratio");
+        p["crack_initiation_ratio"] = get(rep, "sigma_ci") / p["ucs"];
+        p["crack_initiation_ratio_bond_breakage"] = get(rep, "sigma_ci_bond_breakage") / p["ucs"];
+        p["crack_damage_ratio"] = get(rep, "sigma_cd") / p["ucs"];
+      }
+    } else if (is_test(rep, "brazilian")) {
+      p["brazilian_strength"] = get(rep, "tensile_strength");
+    } else if (is_test(rep, "direct_tension")) {
+      p["direct_tensile_strength"] = get(rep, "tensile_strength");
+    }
+  }
+  if (envelope.size() >= 2) {
+    const analysis::MohrCoulomb mc = analysis::fit_mohr_coulomb(envelope);
+    p["friction_angle"] = mc.friction_angle * 180 / std::numbers::pi;
+    p["cohesion"] = mc.cohesion;
+    p["envelope_r2"] = mc.r2;
+  }
+  if (p.count("ucs") && p.count("brazilian_strength")) p["ucs_to_tensile_ratio"] = p["ucs"] / p["brazilian_strength"];
+  else if (p.count("ucs") && p.count("direct_tensile_strength")) p["ucs_to_tensile_ratio"] = p["ucs"] / p["direct_tensile_strength"];
+  if (peaks) *peaks = envelope;
+  return p;
+}
+
+// Display: the unit each property is shown in.
+struct Shown {
+  const char* key;
+  const char* label;
+  double scale;
+  const char* unit;
+};
+const Shown shown[] = {
+    {"young_modulus", "E", 1e9, "GPa"},
+    {"poisson_ratio", "ν", 1, ""},
+    {"ucs", "UCS", 1e6, "MPa"},
+    {"crack_initiation_ratio", "σ_ci / UCS", 1, ""},
+    {"crack_initiation_ratio_bond_breakage", "σ_ci (bond breakage) / UCS", 1, ""},
+    {"crack_damage_ratio", "σ_cd / UCS", 1, ""},
+    {"brazilian_strength", "Brazilian σ_t", 1e6, "MPa"},
+    {"direct_tensile_strength", "direct tensile strength", 1e6, "MPa"},
+    {"friction_angle", "friction angle φ", 1, "°"},
+    {"cohesion", "cohesion c", 1e6, "MPa"},
+    {"envelope_r2", "R² of the envelope fit", 1, ""},
+    {"ucs_to_tensile_ratio", "σ_c / σ_t", 1, ""},
+};
+
+std::string fmt(double v, int digits = 4) {
+  if (!std::isfinite(v)) return "–";
+  std::ostringstream os;
+  os.precision(digits);
+  os << v;
+  return os.str();
+}
+
+// Whether a value is within the target's band: a relative or absolute tolerance, a range or a minimum.
+std::string verdict(const YAML::Node& t, double v) {
+  if (!t || !std::isfinite(v)) return "";
+  if (t["range"]) return v >= t["range"][0].as<double>() && v <= t["range"][1].as<double>() ? "yes" : "no";
+  if (t["minimum"]) return v >= t["minimum"].as<double>() ? "yes" : "no";
+  if (!t["tolerance"]) return "";
+  const double target = t["value"].as<double>(), tol = t["tolerance"].as<double>();
+  const bool relative = !t["relative"] || t["relative"].as<bool>();
+  return std::abs(v - target) <= (relative ? tol * std::abs(target) : tol) ? "yes" : "no";
+}
+
+std::string band(const YAML::Node& t, const Shown& s) {
+  if (!t) return "";
+  if (t["range"]) return fmt(t["range"][0].as<double>() / s.scale) + "–" + fmt(t["range"][1].as<double>() / s.scale);
+  if (t["minimum"]) return "≥ " + fmt(t["minimum"].as<double>() / s.scale);
+  if (!t["tolerance"]) return "";
+  const bool relative = !t["relative"] || t["relative"].as<bool>();
+  return "± " + (relative ? fmt(100 * t["tolerance"].as<double>()) + " %" : fmt(t["tolerance"].as<double>() / s.scale));
+}
+
+// One table: a column per run (law), the lab target, and for each run the ratio to the target and whether it
+// is within the band.
+std::string table(const std::vector<std::string>& columns, const std::vector<Properties>& props, const YAML::Node& targets) {
+  std::ostringstream md;
+  md << "| property |";
+  for (const auto& c : columns) md << " " << c << " |";
+  md << " lab | band |";
+  for (const auto& c : columns) md << " " << c << " / lab | " << c << " in band |";
+  md << " source |\n|---|";
+  for (size_t k = 0; k < columns.size(); ++k) md << "---|";
+  md << "---|---|";
+  for (size_t k = 0; k < columns.size(); ++k) md << "---|---|";
+  md << "---|\n";
+  for (const Shown& s : shown) {
+    bool any = false;
+    for (const auto& p : props) any = any || p.count(s.key);
+    if (!any) continue;
+    const YAML::Node t = targets ? targets[s.key] : YAML::Node();
+    const double lab = t && t["value"] && t["value"].IsScalar() ? t["value"].as<double>() : std::nan("");
+    md << "| " << s.label << (s.unit[0] ? std::string(" [") + s.unit + "]" : "") << " |";
+    for (const auto& p : props) md << " " << fmt(p.count(s.key) ? p.at(s.key) / s.scale : std::nan("")) << " |";
+    md << " " << fmt(lab / s.scale) << " | " << band(t, s) << " |";
+    for (const auto& p : props) {
+      const double v = p.count(s.key) ? p.at(s.key) : std::nan("");
+      md << " " << fmt(v / lab, 3) << " | " << verdict(t, v) << " |";
+    }
+    md << " " << (t && t["source"] ? t["source"].Scalar() : "") << " |\n";
+  }
+  return md.str();
+}
+
+std::string json_of(const Properties& p) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "{";
+  bool first = true;
+  for (const auto& [k, v] : p) {
+    if (!std::isfinite(v)) continue;
+    os << (first ? "" : ", ") << "\"" << k << "\": " << v;
+    first = false;
+  }
+  os << "}";
+  return os.str();
+}
+
+struct CurvePoints {
+  std::vector<double> strain, stress;
+};
+
+CurvePoints read_curve(const std::string& dir) {
+  CurvePoints c;
+  std::ifstream in(dir + "/curve.csv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string a, b, s;
+    std::getline(ls, a, ',');
+    std::getline(ls, b, ',');
+    std::getline(ls, s, ',');
+    try {
+      c.strain.push_back(100 * std::stod(a));
+      c.stress.push_back(std::stod(s) / 1e6);
+    } catch (...) {
+      break;
+    }
+  }
+  return c;
+}
+
+std::string test_kind(const YAML::Node& rep) {
+  if (!rep || !rep["test"]) return "";
+  return rep["test"].Scalar();
+}
+
+YAML::Node load_targets(const std::string& file) {
+  if (file.empty()) return YAML::Node();
+  try {
+    return YAML::LoadFile(file)["targets"];
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ": (yaml): " + e.msg);
+  }
+}
+
+std::vector<TestResult> run_tests(const SuiteSpec& spec, const SuiteOptions& opt) {
+  // Every test is built (validated) before any runs: a typo in the last one must not cost the others' time.
+  std::vector<Scenario> built;
+  for (const auto& t : spec.tests) built.push_back(Scenario::build(ConfigTree::load_file(t.scenario, t.sets)));
+  std::vector<TestResult> results;
+  for (size_t k = 0; k < spec.tests.size(); ++k) {
+    TestResult r;
+    r.name = spec.tests[k].name;
+    r.dir = opt.out_dir + "/" + r.name;
+    RunOptions ro;
+    ro.out_dir = r.dir;
+    ro.quiet = opt.quiet;
+    ro.threads = opt.threads;
+    ro.specimen_cache = opt.specimen_cache.empty() ? opt.out_dir : opt.specimen_cache;
+    if (!opt.quiet) std::fprintf(stderr, "suite %s: test %zu/%zu %s (%s)\n", spec.name.c_str(), k + 1, spec.tests.size(), r.name.c_str(), spec.law.c_str());
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      built[k].run(ro);
+    } catch (const SimulationError& e) {
+      r.error = e.what();
+    }
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r.error.empty()) {
+      if (fs::is_regular_file(r.dir + "/report.json")) r.report = YAML::LoadFile(r.dir + "/report.json");
+      else r.error = "no report.json (the scenario has no report recorder)";
+    }
+    results.push_back(r);
+  }
+  return results;
+}
+
+std::string unique_folder(const std::string& base) {
+  std::string dir = base;
+  for (int k = 2; fs::exists(dir); ++k) dir = base + "-" + std::to_string(k);
+  return dir;
+}
+
+}  // namespace
+
+bool is_suite_file(const std::string& path) {
+  if (!path.ends_with(".yaml") && !path.ends_with(".yml")) return false;
+  try {
+    YAML::Node n = YAML::LoadFile(path);
+    return n.IsMap() && n["suite"].IsDefined();
+  } catch (const YAML::Exception&) {
+    return false;  // the scenario loader reports the malformed file with its line
+  }
+}
+
+void check_suite(const std::string& path, const std::vector<std::string>& sets) {
+  const SuiteSpec spec = parse_suite(path, sets);
+  for (const auto& t : spec.tests) Scenario::build(ConfigTree::load_file(t.scenario, t.sets));
+}
+
+std::string run_suite(const std::string& path, const SuiteOptions& in) {
+  const SuiteSpec spec = parse_suite(path, in.sets);
+  SuiteOptions opt = in;
+  if (opt.out_dir.empty()) opt.out_dir = unique_folder("runs/" + spec.name);
+  fs::create_directories(opt.out_dir);
+  const YAML::Node targets = load_targets(spec.targets);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<TestResult> results = run_tests(spec, opt);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<std::pair<double, double>> peaks;
+  const Properties props = properties_of(results, &peaks);
+
+  std::ostringstream md, json;
+  json.precision(10);
+  md << "# Suite " << spec.name << ": law `" << spec.law << "`\n\n" << (spec.description.empty() ? "" : spec.description + "\n\n");
+  md << table({spec.law}, {props}, targets);
+  md << "\nσ_c / σ_t is UCS over the Brazilian strength (as the lab ratio is); φ and c are fitted to the peaks of the "
+        "compression tests (σ1 = a + b·σ3, sin φ = (b − 1)/(b + 1)).\n\n| test | law | specimen hash | particles | "
+        "wall time [s] | result |\n|---|---|---|---|---|---|\n";
+  json << "{\n  \"suite\": \"" << spec.name << "\",\n  \"law\": \"" << spec.law << "\",\n  \"properties\": " << json_of(props)
+       << ",\n  \"wall_seconds\": " << total << ",\n  \"tests\": [";
+  bool failed = false;
+  for (size_t k = 0; k < results.size(); ++k) {
+    const auto& r = results[k];
+    const std::string hash = r.report && r.report["specimen_hash"] ? r.report["specimen_hash"].Scalar() : "";
+    const std::string particles = r.report && r.report["particles"] ? r.report["particles"].Scalar() : "";
+    md << "| [" << r.name << "](" << r.name << "/report.md) | " << spec.law << " | `" << hash << "` | " << particles << " | "
+       << fmt(r.seconds, 3) << " | " << (r.error.empty() ? "ok" : "failed: " + r.error) << " |\n";
+    json << (k ? ", " : "") << "{\"name\": \"" << r.name << "\", \"folder\": \"" << r.name << "\", \"wall_seconds\": " << r.seconds
+         << ", \"specimen_hash\": \"" << hash << "\", \"ok\": " << (r.error.empty() ? "true" : "false") << "}";
+    failed = failed || !r.error.empty();
+  }
+  json << "]\n}\n";
+  md << "\nWhole suite: " << fmt(total, 3) << " s.\n\n![curves and envelope](suite.svg)\n";
+
+  // Pictures: the compression curves of every test, the tension curves, and the envelope with its fit.
+  svg::Chart comp{"compression tests", "axial strain [%]", "axial stress σ1 [MPa]", {}, {}};
+  svg::Chart tens{"tensile tests", "strain [%]", "stress [MPa]", {}, {}};
+  for (const auto& r : results) {
+    if (!r.error.empty()) continue;
+    const CurvePoints c = read_curve(r.dir);
+    svg::Line l{r.name, c.strain, c.stress};
+    (test_kind(r.report) == "compression" ? comp : tens).lines.push_back(l);
+  }
+  std::vector<svg::Chart> charts;
+  if (!comp.lines.empty()) charts.push_back(comp);
+  if (!tens.lines.empty()) charts.push_back(tens);
+  if (peaks.size() >= 2 && props.count("friction_angle")) {
+    svg::Chart env{"peak strength envelope", "σ3 [MPa]", "σ1 at the peak [MPa]", {}, {}};
+    svg::Line pts{"tests", {}, {}, true}, fit{"Mohr–Coulomb fit", {}, {}};
+    double smax = 0;
+    for (const auto& [s3, s1] : peaks) pts.x.push_back(s3 / 1e6), pts.y.push_back(s1 / 1e6), smax = std::max(smax, s3);
+    const double sphi = std::sin(props.at("friction_angle") * std::numbers::pi / 180), c = props.at("cohesion");
+    const double b = (1 + sphi) / (1 - sphi), a = 2 * c * std::cos(std::asin(sphi)) / (1 - sphi);
+    for (double s3 : {0.0, smax}) fit.x.push_back(s3 / 1e6), fit.y.push_back((a + b * s3) / 1e6);
+    env.lines = {pts, fit};
+    charts.push_back(env);
+  }
+  if (!charts.empty()) write_whole(opt.out_dir + "/suite.svg", svg::document(charts));
+  write_whole(opt.out_dir + "/suite.json", json.str());
+  write_whole(opt.out_dir + "/suite.md", md.str());
+  if (failed) throw SimulationError("suite " + spec.name + ": a test failed (see " + opt.out_dir + "/suite.md)");
+  return opt.out_dir;
+}
+
+namespace {
+
+// The inner <svg ...> of a picture, placed at (x, y): crack maps set side by side in one document.
+std::string embed(const std::string& file, double x, double y, double& width, double& height) {
+  std::ifstream in(file);
+  if (!in) return "";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  auto attr = [&](const char* name) {
+    const size_t p = s.find(std::string(name) + "='");
+    if (p == std::string::npos) return 0.0;
+    return std::stod(s.substr(p + std::strlen(name) + 2));
+  };
+  width = attr("width");
+  height = attr("height");
+  const size_t open = s.find('>');
+  const size_t close = s.rfind("</svg>");
+  if (open == std::string::npos || close == std::string::npos) return "";
+  std::ostringstream o;
+  o << "<svg x='" << x << "' y='" << y << "' width='" << width << "' height='" << height << "'>" << s.substr(open + 1, close - open - 1)
+    << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::string run_compare(const std::string& path, const std::vector<std::string>& laws, const SuiteOptions& in) {
+  if (laws.size() < 2) throw ConfigError(path + ": compare needs at least two laws (--laws a,b)");
+  const bool suite = is_suite_file(path);
+  SuiteOptions opt = in;
+  std::string stem = fs::path(path).stem().string();
+  if (opt.out_dir.empty()) opt.out_dir = unique_folder("runs/compare-" + stem);
+  fs::create_directories(opt.out_dir);
+  // One specimen cache for all laws: the specimen is built once and every law loads the same file.
+  opt.specimen_cache = opt.out_dir;
+  std::vector<std::vector<TestResult>> per_law;
+  std::vector<double> seconds;
+  YAML::Node targets;
+  for (const auto& law : laws) {
+    SuiteOptions lo = opt;
+    lo.out_dir = opt.out_dir + "/" + law;
+    lo.sets.push_back("law=" + law);
+    const auto t0 = std::chrono::steady_clock::now();
+    if (suite) {
+      const SuiteSpec spec = parse_suite(path, lo.sets);
+      targets = load_targets(spec.targets);
+      fs::create_directories(lo.out_dir);
+      per_law.push_back(run_tests(spec, lo));
+    } else {
+      SuiteSpec one;
+      one.name = stem;
+      one.law = law;
+      one.tests.push_back({stem, path, lo.sets});
+      per_law.push_back(run_tests(one, lo));
+      const YAML::Node root = YAML::LoadFile(path);
+      if (root["targets"]) targets = load_targets((fs::path(path).parent_path() / root["targets"].Scalar()).string());
+    }
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::vector<Properties> props;
+  for (const auto& results : per_law) props.push_back(properties_of(results));
+  // A single test that is not the uniaxial one still has figures worth a row: its peak and tensile strength.
+  if (!suite)
+    for (size_t k = 0; k < laws.size(); ++k) {
+      const YAML::Node& rep = per_law[k][0].report;
+      if (rep && !rep["ucs"] && std::isfinite(get(rep, "young_modulus"))) props[k]["young_modulus"] = get(rep, "young_modulus");
+    }
+
+  std::ostringstream md, json;
+  json.precision(10);
+  md << "# Comparison of laws on " << (suite ? "the suite " : "") << "`" << path << "`\n\n" << table(laws, props, targets);
+  md << "\n| test |";
+  for (const auto& l : laws) md << " " << l << ": specimen hash | " << l << ": wall time [s] |";
+  md << " identical specimen |\n|---|";
+  for (size_t k = 0; k < laws.size(); ++k) md << "---|---|";
+  md << "---|\n";
+  bool all_identical = true;
+  for (size_t t = 0; t < per_law[0].size(); ++t) {
+    md << "| " << per_law[0][t].name << " |";
+    std::string first;
+    bool same = true;
+    for (size_t k = 0; k < laws.size(); ++k) {
+      const auto& r = per_law[k][t];
+      const std::string hash = r.report && r.report["specimen_hash"] ? r.report["specimen_hash"].Scalar() : "";
+      if (k == 0) first = hash;
+      same = same && !hash.empty() && hash == first;
+      md << " `" << hash << "` | " << fmt(r.seconds, 3) << (r.error.empty() ? "" : " (failed: " + r.error + ")") << " |";
+    }
+    all_identical = all_identical && same;
+    md << " " << (same ? "yes" : "NO") << " |\n";
+  }
+  md << "\nWall time of each law's runs:";
+  for (size_t k = 0; k < laws.size(); ++k) md << " " << laws[k] << " " << fmt(seconds[k], 3) << " s" << (k + 1 < laws.size() ? ";" : ".");
+  md << "\n\n![curves](compare.svg)\n\n![crack maps](cracks.svg)\n";
+  json << "{\n  \"scenario\": \"" << path << "\",\n  \"identical_specimens\": " << (all_identical ? "true" : "false") << ",\n  \"laws\": {";
+  for (size_t k = 0; k < laws.size(); ++k)
+    json << (k ? ", " : "") << "\"" << laws[k] << "\": {\"properties\": " << json_of(props[k]) << ", \"wall_seconds\": " << seconds[k] << "}";
+  json << "}\n}\n";
+
+  // One chart per test with every law's curve; the crack maps of each test in a row, one per law.
+  std::vector<svg::Chart> charts;
+  for (size_t t = 0; t < per_law[0].size(); ++t) {
+    const std::string kind = test_kind(per_law[0][t].report);
+    svg::Chart c{per_law[0][t].name, "axial strain [%]", kind == "compression" ? "axial stress [MPa]" : "stress [MPa]", {}, {}};
+    for (size_t k = 0; k < laws.size(); ++k) {
+      if (!per_law[k][t].error.empty()) continue;
+      const CurvePoints cp = read_curve(per_law[k][t].dir);
+      c.lines.push_back({laws[k], cp.strain, cp.stress});
+    }
+    charts.push_back(c);
+  }
+  write_whole(opt.out_dir + "/compare.svg", svg::document(charts));
+  std::ostringstream cracks;
+  double y = 0, total_w = 0;
+  std::string body;
+  for (size_t t = 0; t < per_law[0].size(); ++t) {
+    double x = 0, row_h = 0;
+    body += "<text x='10' y='" + svg::detail::num(y + 20) + "' font-size='14'>" + per_law[0][t].name + "</text>\n";
+    for (size_t k = 0; k < laws.size(); ++k) {
+      double w = 0, h = 0;
+      body += "<text x='" + svg::detail::num(x + 10) + "' y='" + svg::detail::num(y + 40) + "' font-size='13'>" + laws[k] + "</text>\n";
+      body += embed(per_law[k][t].dir + "/crack_map.svg", x, y + 50, w, h);
+      x += std::max(w, 320.0) + 20;
+      row_h = std::max(row_h, h);
+    }
+    total_w = std::max(total_w, x);
+    y += row_h + 60;
+  }
+  cracks << "<svg xmlns='http://www.w3.org/2000/svg' width='" << total_w << "' height='" << y
+         << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n" << body << "</svg>\n";
+  write_whole(opt.out_dir + "/cracks.svg", cracks.str());
+  write_whole(opt.out_dir + "/compare.json", json.str());
+  write_whole(opt.out_dir + "/compare.md", md.str());
+  for (const auto& results : per_law)
+    for (const auto& r : results)
+      if (!r.error.empty()) throw SimulationError("compare: a run failed (see " + opt.out_dir + "/compare.md)");
+  return opt.out_dir;
+}
+
+}  // namespace rockdem

@@ -1,0 +1,32 @@
+#pragma once
+// A suite runs several lab tests of one law on one specimen (a suite file: `suite:` at the top) and writes one
+// table of macro properties beside the lab targets: E, ν, UCS, σ_ci/UCS, tensile strengths, the Mohr–Coulomb
+// envelope fitted to the compression peaks, σ_c/σ_t. `compare` runs a scenario or a suite once per law on the
+// identical specimen and puts the results side by side.
+#include <string>
+#include <vector>
+
+namespace rockdem {
+
+struct SuiteOptions {
+  std::string out_dir;                // the suite's folder (one subfolder per test)
+  std::vector<std::string> sets;      // --set overrides: `law=...` for the suite, all handed to every test
+  std::string specimen_cache;         // default: out_dir
+  int threads = 1;
+  bool quiet = false;
+};
+
+// True when the file is a suite (its top level has `suite:`).
+bool is_suite_file(const std::string& path);
+
+// Validates the suite and builds every test (nothing runs): ConfigError on the first mistake.
+void check_suite(const std::string& path, const std::vector<std::string>& sets);
+
+// Runs every test of the suite, then writes suite.json, suite.md and suite.svg. Returns the folder.
+std::string run_suite(const std::string& path, const SuiteOptions& options);
+
+// Runs `path` (a scenario or a suite) once per law into out_dir/<law>/ and writes compare.json, compare.md,
+// compare.svg (curves overlaid) and cracks.svg (crack maps side by side) in out_dir.
+std::string run_compare(const std::string& path, const std::vector<std::string>& laws, const SuiteOptions& options);
+
+}  // namespace rockdem
