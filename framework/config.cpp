@@ -1,5 +1,6 @@
 #include "framework/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -154,9 +155,12 @@ void include_law_file(YAML::Node& root, const std::string& scenario_path, Source
   const std::filesystem::path file = is_path ? folder / name : folder / "laws" / (name + ".yaml");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    std::string known;
+    std::vector<std::string> names;
     for (const auto& e : std::filesystem::directory_iterator(folder / "laws", ec))
-      if (e.path().extension() == ".yaml") known += (known.empty() ? "" : ", ") + e.path().stem().string();
+      if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
     throw ConfigError(where + ": law: no law file " + file.string() + (known.empty() ? "" : ", expected one of: " + known));
   }
   YAML::Node doc;
@@ -177,15 +181,19 @@ void include_law_file(YAML::Node& root, const std::string& scenario_path, Source
     if (!doc[key].IsDefined()) continue;
     YAML::Node mine = root[key];
     if (key == std::string("contact_law") && mine.IsDefined() && mine.IsMap()) {
-      YAML::Node merged = YAML::Clone(doc[key]);
-      for (const auto& it : doc[key]) src.included[std::string(key) + "." + it.first.Scalar()] = file.string();
+      // Built from the file's own nodes (a clone would lose their line numbers).
+      YAML::Node merged(YAML::NodeType::Map);
+      for (const auto& it : doc[key]) {
+        merged[it.first.Scalar()] = it.second;
+        src.included[std::string(key) + "." + it.first.Scalar()] = file.string();
+      }
       for (const auto& it : mine) {
         merged[it.first.Scalar()] = it.second;
         src.included.erase(std::string(key) + "." + it.first.Scalar());
       }
       root[key] = merged;
     } else if (!mine.IsDefined()) {
-      root[key] = YAML::Clone(doc[key]);
+      root[key] = doc[key];
       src.included[key] = file.string();
     }
   }

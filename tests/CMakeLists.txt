@@ -4,7 +4,8 @@ include(Catch)
 add_library(rockdem_test_main OBJECT main.cpp)
 target_link_libraries(rockdem_test_main PUBLIC Catch2::Catch2)
 
-# One executable per folder; every TEST_CASE becomes its own CTest test (labels from Catch tags: [slow]).
+# One executable per folder; every TEST_CASE becomes its own CTest test, labelled by its folder. Cases tagged
+# [slow] (over ~20 s, or a whole suite) are also labelled slow: `ctest -LE slow` skips them.
 foreach(group unit verification scenarios)
   file(GLOB sources CONFIGURE_DEPENDS ${group}/*.cpp)
   add_executable(test_${group} ${sources} $<TARGET_OBJECTS:rockdem_test_main>)
@@ -14,5 +15,6 @@ foreach(group unit verification scenarios)
     ROCKDEM_BINARY="$<TARGET_FILE:rockdem>"
     ROCKDEM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(test_${group} rockdem)
-  catch_discover_tests(test_${group} TEST_PREFIX "${group}: " PROPERTIES LABELS ${group})
+  catch_discover_tests(test_${group} TEST_SPEC "~[slow]" TEST_PREFIX "${group}: " PROPERTIES LABELS ${group})
+  catch_discover_tests(test_${group} TEST_SPEC "[slow]" TEST_PREFIX "${group}: " PROPERTIES LABELS slow)
 endforeach()

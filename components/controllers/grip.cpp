@@ -21,19 +21,21 @@ class Grip final : public Controller {
 
   void begin(Scene& scene) override {
     take_hold(scene);
-    gauge0_ = gauge(scene);
+    separation0_ = separation(scene);
+    gauge0_ = inner_gap(scene);
     const Extent e = specimen_extent(scene);
     width0_ = e.width;
-    if (!(gauge0_ > 0) || !(width0_ > 0))
+    if (!(gauge0_ > 0) || !(width0_ > 0) || !(separation0_ > 0))
       throw ConfigError("grip: the band '" + top_ + "' must lie above the band '" + bottom_ + "'");
   }
   void resume(Scene& scene, const std::vector<double>& saved) override {
     take_hold(scene);
-    if (saved.size() != 2) throw ConfigError("grip: the checkpoint does not hold the grip's reference length");
+    if (saved.size() != 3) throw ConfigError("grip: the checkpoint does not hold the grip's reference length");
     gauge0_ = saved[0];
     width0_ = saved[1];
+    separation0_ = saved[2];
   }
-  std::vector<double> state() const override { return {gauge0_, width0_}; }
+  std::vector<double> state() const override { return {gauge0_, width0_, separation0_}; }
 
   void apply(Scene& scene) override {
     if (!changed_) return;
@@ -65,7 +67,7 @@ class Grip final : public Controller {
     for (uint32_t i : top_members_) pull_top += p.force[i].y();
     for (uint32_t i : bottom_members_) pull_bottom += p.force[i].y();
     const double tension = 0.5 * (pull_bottom - pull_top) / (width0_ * scene.thickness);
-    const double gauge_now = gauge(scene);
+    const double gauge_now = gauge0_ + separation(scene) - separation0_;
     m.box = true;
     m.axial_stress = -tension;
     m.stress_top = pull_top / (width0_ * scene.thickness);
@@ -106,8 +108,17 @@ class Grip final : public Controller {
       }
     changed_ = true;
   }
+  // The gauge is the free length between the bands' inner edges: the gripped discs move rigidly and do not
+  // deform, so counting them in would understate the strain by the bands' share of the length.
+  double inner_gap(const Scene& scene) const {
+    const Particles& p = scene.particles;
+    double top = 1e300, bottom = -1e300;
+    for (uint32_t i : top_members_) top = std::min(top, p.pos[i].y() - p.radius[i]);
+    for (uint32_t i : bottom_members_) bottom = std::max(bottom, p.pos[i].y() + p.radius[i]);
+    return top - bottom;
+  }
   // Distance between the bands' mean heights: both bands move rigidly, so it grows by exactly 2·v·t.
-  double gauge(const Scene& scene) const {
+  double separation(const Scene& scene) const {
     const Particles& p = scene.particles;
     double top = 0, bottom = 0;
     for (uint32_t i : top_members_) top += p.pos[i].y();
@@ -120,7 +131,7 @@ class Grip final : public Controller {
   double speed_;
   bool changed_ = true;
   std::vector<uint32_t> top_members_, bottom_members_;
-  double gauge0_ = 0, width0_ = 0;
+  double gauge0_ = 0, width0_ = 0, separation0_ = 0;
 };
 
 }  // namespace

@@ -232,30 +232,3 @@ TEST_CASE("resume: a killed run continues from its checkpoint to the same result
   CHECK(again.status == 2);  // nothing left to resume
   CHECK_THAT(again.output, Catch::Contains("no checkpoint to resume from"));
 }
-
-TEST_CASE("report: a bonded uniaxial test reports ordered marked stresses and its breaks", "[e2e][bonds][report]") {
-  std::string out = test::temp_dir("ucs_bonded");
-  auto r = test::run_cli("run " + std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/ucs_bonded.yaml --quiet --out " + out);
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  YAML::Node rep = YAML::LoadFile(out + "/report.json");  // JSON is YAML
-  const double E = rep["young_modulus"].as<double>(), ucs = rep["ucs"].as<double>();
-  const double ci = rep["sigma_ci"].as<double>(), cd = rep["sigma_cd"].as<double>(), cc = rep["sigma_cc"].as<double>();
-  INFO("E " << E << ", UCS " << ucs << ", cc " << cc << ", ci " << ci << ", cd " << cd);
-  CHECK(E > 1e9);
-  CHECK(ucs > 1e6);
-  CHECK(cc <= ci);
-  CHECK(ci <= cd);
-  CHECK(cd <= ucs);
-  CHECK(rep["law"].as<std::string>() == "jiang_bond");
-  int broken = 0;
-  for (const char* mode : {"tension", "shear", "rolling", "compression", "combined"}) broken += rep["bonds_broken"][mode].as<int>();
-  CHECK(broken > 10);
-  CHECK(rep["stages"].size() == 5);
-  for (const char* f : {"report.md", "report.svg", "events.csv", "crack_map.svg"}) CHECK(std::filesystem::exists(out + "/" + f));
-  // The crack map draws one crack per event.
-  const std::string map = test::read_text(out + "/crack_map.svg");
-  size_t lines = 0;
-  for (size_t at = map.find("<line"); at != std::string::npos; at = map.find("<line", at + 1)) ++lines;
-  CHECK(lines == size_t(broken));
-}

@@ -1,0 +1,5 @@
+# expect: tests[0].scenario: no such scenario
+suite: broken
+law: jiang_bond
+tests:
+  - {name: uniaxial, scenario: no_such_test.yaml}

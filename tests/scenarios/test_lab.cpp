@@ -1,0 +1,154 @@
+// The lab-test building blocks on small Lac du Bonnet specimens (about 470 discs: the LdB scenarios with
+// r_min 0.8 mm): grips, the membrane, the Brazilian disc, law files and the specimen cache.
+#include <catch2/catch.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "support.hpp"
+
+using namespace rockdem;
+
+namespace {
+
+const std::string ldb = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/ldb/";
+const std::string small = " --set vars.r_min=0.8mm --set vars.r_max=1.328mm --quiet";
+
+// All runs of this process share one specimen cache (the folder above their run folders).
+std::string run_dir(const std::string& name) {
+  static const std::string root = test::temp_dir("lab");
+  return root + "/" + name;
+}
+
+YAML::Node run_test(const std::string& scenario, const std::string& name, const std::string& extra = "") {
+  const std::string out = run_dir(name);
+  auto r = test::run_cli("run " + ldb + scenario + small + extra + " --out " + out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  return YAML::LoadFile(out + "/report.json");
+}
+
+}  // namespace
+
+TEST_CASE("grip: the modulus in direct tension equals the modulus in compression of the same specimen", "[e2e][lab]") {
+  // Bonds are linear springs both ways, so before any break the two tests measure one elastic body: this checks
+  // the grips' stress (force over width) and strain (band separation) against the platens'.
+  const YAML::Node c = run_test("uniaxial.yaml", "grip_compression");
+  const YAML::Node t = run_test("tension.yaml", "grip_tension");
+  CHECK(t["test"].as<std::string>() == "direct_tension");
+  const double ec = c["young_modulus"].as<double>(), et = t["young_modulus"].as<double>();
+  INFO("E compression " << ec << ", E tension " << et);
+  CHECK(std::abs(et / ec - 1) < 0.05);
+  CHECK(t["tensile_strength"].as<double>() > 0);
+  CHECK(t["tensile_strength"].as<double>() < 0.5 * c["ucs"].as<double>());
+  CHECK(c["specimen_hash"].as<std::string>() == t["specimen_hash"].as<std::string>());
+}
+
+TEST_CASE("membrane: the boundary chain's pressure is the stress inside the specimen", "[e2e][lab]") {
+  // Only the confinement: the membrane holds 10 MPa on the free sides, servo platens 10 MPa on the ends.
+  auto contact_stress = [](const std::string& name, const std::string& size) {
+    const std::string out = run_dir(name);
+    auto r = test::run_cli("run " + ldb + "biaxial_membrane.yaml" + size + " --quiet --set \"phases.2.stop={steps: 1}\" --out " + out);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    test::Series s = test::read_series(out + "/series.csv");
+    size_t last = 0;
+    for (size_t k = 0; k < s.rows.size(); ++k)
+      if (s.rows[k][0] == "confine") last = k;
+    REQUIRE(last > 0);
+    CHECK(std::abs(s.num(last, "lateral_stress[Pa]") - 10e6) < 1);
+    CHECK(std::abs(s.num(last, "syy_contacts[Pa]") / 10e6 - 1) < 0.03);
+    return s.num(last, "sxx_contacts[Pa]") / 10e6;
+  };
+  const double coarse = contact_stress("membrane_coarse", " --set vars.r_min=0.8mm --set vars.r_max=1.328mm");
+  const double fine = contact_stress("membrane_fine", "");
+  INFO("contact stress xx / σ3: r_min 0.8 mm " << coarse << ", r_min 0.4 mm " << fine);
+  // Across any vertical section the chain's forces add up to σ3·H·t exactly (the force balance of the part on
+  // one side). The contact stress is a volume average: the chain pushes at the discs' centres, the area reaches
+  // to their edges, and platen friction takes a share, so it reads lower — less so for finer discs.
+  CHECK(coarse > 0.82);
+  CHECK(coarse < 1.0);
+  CHECK(fine < 1.0);
+  CHECK(fine > coarse);
+}
+
+TEST_CASE("brazilian: the report's strength is 2P/(πDt) of the recorded peak load on the carved disc", "[e2e][lab]") {
+  const YAML::Node b = run_test("brazilian.yaml", "brazilian");
+  const double p = b["peak_load"].as<double>(), d = b["diameter"].as<double>();
+  CHECK(b["tensile_strength"].as<double>() == Approx(2 * p / (std::numbers::pi * d * 1.0)).epsilon(1e-9));
+  // The disc is the one inscribed in the 31.7 mm square (walls pushed a little wider by packing), less the
+  // discs that straddle its edge.
+  CHECK(d > 0.028);
+  CHECK(d < 0.0335);
+  CHECK(b["particles"].as<int>() < 0.85 * 470);
+}
+
+TEST_CASE("specimen cache: a specimen scenario is built once, reused, and gives every law the same start", "[e2e][lab]") {
+  const YAML::Node first = run_test("uniaxial.yaml", "cache_first", " --set law=parallel_bond");
+  const YAML::Node again = run_test("uniaxial.yaml", "cache_again");
+  CHECK(first["law"].as<std::string>() == "parallel_bond");
+  CHECK(again["law"].as<std::string>() == "jiang_bond");
+  CHECK(first["specimen_hash"].as<std::string>() == again["specimen_hash"].as<std::string>());
+  CHECK_THAT(test::read_text(run_dir("cache_again") + "/log.txt"), Catch::Contains("reusing the specimen"));
+}
+
+TEST_CASE("law files: `law: NAME` supplies contact_law, keys set in the scenario win, errors name the law file", "[config][lab]") {
+  const std::string dir = test::temp_dir("law_files");
+  std::filesystem::create_directories(dir + "/laws");
+  std::ofstream(dir + "/laws/soft.yaml") << "contact_law: {name: linear, modulus: 1 GPa, friction: 0.3}\n";
+  std::ofstream(dir + "/laws/broken.yaml") << "contact_law:\n  name: linear\n  friction: 0.3\n  modulus: lots\n";
+  std::ofstream(dir + "/test.yaml") << "law: soft\nseed: 1\ncontact_law: {friction: 0.1}\n"
+                                       "specimen: {packer: hex_lattice, columns: 4, rows: 4, radius: 1 mm}\n"
+                                       "phases:\n  - {name: settle, stop: {steps: 10}}\n";
+  auto ok = test::run_cli("run " + dir + "/test.yaml --quiet --out " + dir + "/run");
+  INFO(ok.output);
+  REQUIRE(ok.status == 0);
+  const YAML::Node resolved = YAML::LoadFile(dir + "/run/config.resolved.yaml");
+  CHECK(resolved["contact_law"]["modulus"].as<std::string>() == "1 GPa");
+  CHECK(resolved["contact_law"]["friction"].as<double>() == 0.1);
+  auto bad = test::run_cli("check " + dir + "/test.yaml --set law=broken");
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.output, Catch::StartsWith(dir + "/laws/broken.yaml:4:") && Catch::Contains("contact_law.modulus"));
+  auto missing = test::run_cli("check " + dir + "/test.yaml --set law=nothing");
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.output, Catch::Contains("--set law=nothing") && Catch::Contains("expected one of: broken, soft"));
+}
+
+TEST_CASE("vars: a value named once and varied with --set", "[config][lab]") {
+  auto r = test::run_cli("check " + ldb + "biaxial.yaml --set vars.confining=7MPa");
+  CHECK(r.status == 0);
+  const std::string dir = test::temp_dir("vars");
+  auto run = test::run_cli("run " + ldb + "biaxial.yaml" + small + " --set vars.confining=7MPa --set \"phases.2.stop={steps: 1}\" --out " + dir + "/run");
+  INFO(run.output);
+  REQUIRE(run.status == 0);
+  const YAML::Node resolved = YAML::LoadFile(dir + "/run/config.resolved.yaml");
+  CHECK(resolved["phases"][1]["controllers"][0]["stress"].as<std::string>() == "7MPa");
+  CHECK(resolved["phases"][2]["controllers"][0]["stress"].as<std::string>() == "7MPa");
+}
+
+TEST_CASE("report: a bonded uniaxial test reports ordered marked stresses, its breaks and its pictures", "[e2e][bonds][report]") {
+  const YAML::Node rep = run_test("uniaxial.yaml", "report");
+  const std::string out = run_dir("report");
+  const double E = rep["young_modulus"].as<double>(), ucs = rep["ucs"].as<double>();
+  const double ci = rep["sigma_ci"].as<double>(), cd = rep["sigma_cd"].as<double>(), cc = rep["sigma_cc"].as<double>();
+  INFO("E " << E << ", UCS " << ucs << ", cc " << cc << ", ci " << ci << ", cd " << cd);
+  CHECK(cc <= ci);
+  CHECK(ci <= cd);
+  CHECK(cd <= ucs);
+  CHECK(rep["law"].as<std::string>() == "jiang_bond");
+  CHECK(rep["specimen_hash"].as<std::string>().size() == 16);
+  // Quasi-static: the two platens carry the same stress at the peak.
+  CHECK(std::abs(rep["platen_stress_ratio_at_peak"].as<double>() - 1) < 0.02);
+  int broken = 0;
+  for (const char* mode : {"tension", "shear", "rolling", "compression", "combined"}) broken += rep["bonds_broken"][mode].as<int>();
+  CHECK(broken > 10);
+  REQUIRE(rep["stages"].size() == 5);
+  for (size_t k = 1; k < 5; ++k) CHECK(rep["stages"][k]["stress_from"].as<double>() == rep["stages"][k - 1]["stress_to"].as<double>());
+  for (const char* f : {"report.md", "report.svg", "curve.csv", "events.csv", "crack_map.svg"}) CHECK(std::filesystem::exists(out + "/" + f));
+  // The crack map draws one crack per event.
+  const std::string map = test::read_text(out + "/crack_map.svg");
+  size_t lines = 0;
+  for (size_t at = map.find("<line"); at != std::string::npos; at = map.find("<line", at + 1)) ++lines;
+  CHECK(lines == size_t(broken));
+}
