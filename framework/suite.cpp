@@ -157,6 +157,7 @@ Properties properties_of(const std::vector<TestResult>& results, std::vector<std
   }
   if (p.count("ucs") && p.count("brazilian_strength")) p["ucs_to_tensile_ratio"] = p["ucs"] / p["brazilian_strength"];
   else if (p.count("ucs") && p.count("direct_tensile_strength")) p["ucs_to_tensile_ratio"] = p["ucs"] / p["direct_tensile_strength"];
+  if (p.count("ucs") && p.count("direct_tensile_strength")) p["ucs_to_direct_tensile_ratio"] = p["ucs"] / p["direct_tensile_strength"];
   if (peaks) *peaks = envelope;
   return p;
 }
@@ -180,7 +181,8 @@ const Shown shown[] = {
     {"friction_angle", "friction angle φ", 1, "°"},
     {"cohesion", "cohesion c", 1e6, "MPa"},
     {"envelope_r2", "R² of the envelope fit", 1, ""},
-    {"ucs_to_tensile_ratio", "σ_c / σ_t", 1, ""},
+    {"ucs_to_tensile_ratio", "σ_c / σ_t (Brazilian)", 1, ""},
+    {"ucs_to_direct_tensile_ratio", "σ_c / σ_t (direct tension)", 1, ""},
 };
 
 std::string fmt(double v, int digits = 4) {
@@ -264,8 +266,8 @@ CurvePoints read_curve(const std::string& dir) {
   CurvePoints c;
   std::ifstream in(dir + "/curve.csv");
   std::string line;
-  std::getline(in, line);
   while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'a') continue;  // the facts line and the column names
     std::istringstream ls(line);
     std::string a, b, s;
     std::getline(ls, a, ',');

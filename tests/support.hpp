@@ -7,9 +7,15 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
+#include <thread>
+
 #include "framework/errors.hpp"
+#include "framework/hdf5_io.hpp"
 #include "framework/registry.hpp"
 #include "framework/scenario.hpp"
 
@@ -50,6 +56,10 @@ inline std::string read_text(const std::string& path) {
   return ss.str();
 }
 
+// Starts `rockdem ARGS --out OUT` in the background, kills it (SIGKILL: no chance to tidy up) once it has
+// written a checkpoint in phase `phase`, then resumes it. Returns the resume's result.
+CliResult kill_in_phase_then_resume(const std::string& args, const std::string& out, int phase);
+
 // Per process: CTest runs test cases in parallel processes, each must have its own folders.
 inline std::string temp_dir(const std::string& name) {
   auto dir = std::filesystem::temp_directory_path() / ("rockdem_test_" + std::to_string(getpid()) + "_" + name);
@@ -83,6 +93,30 @@ inline Series read_series(const std::string& path) {
     first = false;
   }
   return s;
+}
+
+inline CliResult kill_in_phase_then_resume(const std::string& args, const std::string& out, int phase) {
+  const std::string cmd = std::string(ROCKDEM_BINARY) + " " + args + " --quiet --out " + out + " > /dev/null 2>&1 & echo $!";
+  FILE* p = popen(cmd.c_str(), "r");
+  int pid = 0;
+  if (fscanf(p, "%d", &pid) != 1) pid = 0;
+  pclose(p);
+  bool reached = false;
+  for (int k = 0; k < 6000 && !reached && pid > 0; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    try {
+      if (std::filesystem::exists(out + "/checkpoint.h5")) reached = read_progress(out + "/checkpoint.h5").at("phase") == phase;
+    } catch (...) {
+    }
+  }
+  if (pid > 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (!reached) return {-2, "the run never wrote a checkpoint in phase " + std::to_string(phase)};
+  if (std::filesystem::exists(out + "/series.csv")) return {-3, "the killed run left a series.csv"};
+  return run_cli("resume " + out + " --quiet");
 }
 
 }  // namespace rockdem::test

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "components/analysis/macro_properties.hpp"
+#include "framework/csv.hpp"
 #include "framework/registry.hpp"
 #include "framework/svg_plot.hpp"
 
@@ -25,12 +26,27 @@ class Report final : public Recorder {
   Report(std::string phase, Test test, uint64_t every, double lo, double hi)
       : phase_(std::move(phase)), test_(test), every_(every), lo_(lo), hi_(hi) {}
   uint64_t interval() const override { return every_; }
-  void begin(const RunContext& ctx) override { dir_ = ctx.run_dir; }
+  // The analysed points stream to curve.csv (whole once the run ends), so that a resumed run reads back the
+  // points recorded before its checkpoint and analyses the whole curve.
+  void begin(const RunContext& ctx) override {
+    dir_ = ctx.run_dir;
+    if (dir_.empty()) return;
+    const std::string path = dir_ + "/curve.csv";
+    if (auto it = ctx.resume_bytes.find("curve.csv"); it != ctx.resume_bytes.end()) {
+      read_back(path + ".part", it->second);
+      csv_.reopen(path, it->second);
+    } else {
+      started_ = false;
+    }
+  }
+  std::string stream_name() const override { return "curve.csv"; }
+  uint64_t stream_bytes() override { return csv_.is_open() ? csv_.bytes() : 0; }
 
   void record(const Simulation& sim, const std::string& phase, const Measures& m) override {
     if (phase != phase_) return;
     const Scene& s = sim.scene;
-    if (curve_.axial_stress.empty()) {
+    if (!started_) {
+      started_ = true;
       law_ = sim.contacts->law_name();
       hash_ = sim.specimen_hash;
       confining_ = m.lateral_stress;
@@ -43,22 +59,37 @@ class Report final : public Recorder {
         lo = std::min(lo, s.particles.pos[i].x() - s.particles.radius[i]),
         hi = std::max(hi, s.particles.pos[i].x() + s.particles.radius[i]);
       diameter_ = hi - lo;
+      if (!dir_.empty()) {
+        std::ostringstream meta;
+        meta.precision(17);
+        meta << "# law=" << law_ << " specimen_hash=" << hash_ << " confining=" << confining_ << " first_event=" << first_event_
+             << " particles=" << particles_ << " diameter=" << diameter_ << " thickness=" << thickness_;
+        csv_.open(dir_ + "/curve.csv", {meta.str() + "\naxial_strain", "lateral_strain", "stress", "bond_breaks", "platen_ratio", "platen_force"});
+      }
     }
     // Tension is analysed as a compression curve of the opposite sign: E, ν and the peak come out alike.
     const double sign = test_ == Test::tension ? -1 : 1;
     curve_.axial_strain.push_back(sign * m.axial_strain);
     curve_.lateral_strain.push_back(sign * m.lateral_strain);
-    curve_.axial_stress.push_back(test_ == Test::tension ? m.load : m.axial_stress);
-    curve_.cracks.push_back(double(sim.events.size() - first_event_));
-    platen_ratio_.push_back(m.stress_bottom != 0 ? m.stress_top / m.stress_bottom : 0);
-    double load = 0;  // Brazilian: the mean platen force P
+    double load = 0;  // Brazilian: the mean platen force P, and the curve is σ_t = 2P/(πDt) as it grows
     if (test_ == Test::brazilian && s.box.has_platens())
       load = 0.5 * (std::abs(s.walls[s.box.top].force.dot(s.walls[s.box.top].inward)) +
                     std::abs(s.walls[s.box.bottom].force.dot(s.walls[s.box.bottom].inward)));
     platen_force_.push_back(load);
+    curve_.axial_stress.push_back(test_ == Test::tension     ? m.load
+                                  : test_ == Test::brazilian ? analysis::brazilian_strength(load, diameter_, thickness_)
+                                                             : m.axial_stress);
+    curve_.cracks.push_back(double(sim.events.size() - first_event_));
+    platen_ratio_.push_back(m.stress_bottom != 0 ? m.stress_top / m.stress_bottom : 0);
+    if (csv_.is_open()) {
+      csv_.row().precision(17);
+      csv_.row() << curve_.axial_strain.back() << "," << curve_.lateral_strain.back() << "," << curve_.axial_stress.back() << ","
+                 << curve_.cracks.back() << "," << platen_ratio_.back() << "," << platen_force_.back() << "\n";
+    }
   }
 
   void finish(const Simulation& sim) override {
+    csv_.finish();
     if (dir_.empty() || curve_.axial_stress.size() < 10) return;
     size_t by_mode[6] = {};
     for (size_t k = first_event_; k < sim.events.size(); ++k) ++by_mode[size_t(sim.events[k].mode)];
@@ -85,7 +116,6 @@ class Report final : public Recorder {
       md << "| " << break_mode_name(BreakMode(k)) << " | " << by_mode[k] << " |\n";
     }
     json << "}\n}\n";
-    write_curve();
     write(dir_ + "/report.json", json.str());
     write(dir_ + "/report.md", md.str());
   }
@@ -149,8 +179,8 @@ class Report final : public Recorder {
          << ",\n  \"peak_strain\": " << curve_.axial_strain[ip] << ",\n";
     md << "| Brazilian tensile strength σ_t = 2P/(πDt) | " << st / 1e6 << " MPa |\n| peak load P | " << p / 1e3
        << " kN |\n| disc diameter D | " << diameter_ * 1e3 << " mm |\n| thickness t | " << thickness_
-       << " m |\n\n![platen stress and bond breaks](report.svg)\n";
-    write_picture(nullptr, "platen stress [MPa]");
+       << " m |\n\n![Brazilian stress 2P/(πDt) and bond breaks](report.svg)\n";
+    write_picture(nullptr, "2P/(πDt) [MPa]");
   }
 
   static std::string json_or_null(double v) {
@@ -173,14 +203,36 @@ class Report final : public Recorder {
     std::filesystem::rename(path + ".part", path);
   }
 
-  // The analysed curve, so that comparisons and users' own plots read the same points the report used.
-  void write_curve() const {
-    std::ostringstream os;
-    os.precision(10);
-    os << "axial_strain,lateral_strain,stress,bond_breaks\n";
-    for (size_t k = 0; k < curve_.axial_stress.size(); ++k)
-      os << curve_.axial_strain[k] << "," << curve_.lateral_strain[k] << "," << curve_.axial_stress[k] << "," << curve_.cracks[k] << "\n";
-    write(dir_ + "/curve.csv", os.str());
+  // Resuming: the points and the first record's facts, from the part of curve.csv the checkpoint covers.
+  void read_back(const std::string& path, uint64_t bytes) {
+    std::ifstream in(path);
+    std::string text(bytes, '\0');
+    in.read(text.data(), std::streamsize(bytes));
+    text.resize(size_t(in.gcount()));
+    std::istringstream lines(text);
+    std::string line;
+    std::getline(lines, line);  // # law=... specimen_hash=...
+    std::istringstream meta(line.substr(line.find(' ') + 1));
+    for (std::string kv; meta >> kv;) {
+      const std::string k = kv.substr(0, kv.find('=')), v = kv.substr(kv.find('=') + 1);
+      if (k == "law") law_ = v;
+      else if (k == "specimen_hash") hash_ = v;
+      else if (k == "confining") confining_ = std::stod(v);
+      else if (k == "first_event") first_event_ = std::stoul(v);
+      else if (k == "particles") particles_ = std::stoul(v);
+      else if (k == "diameter") diameter_ = std::stod(v);
+      else if (k == "thickness") thickness_ = std::stod(v);
+    }
+    std::getline(lines, line);  // column names
+    while (std::getline(lines, line)) {
+      std::istringstream row(line);
+      double v[6];
+      char comma;
+      if (!(row >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3] >> comma >> v[4] >> comma >> v[5])) break;
+      curve_.axial_strain.push_back(v[0]), curve_.lateral_strain.push_back(v[1]), curve_.axial_stress.push_back(v[2]);
+      curve_.cracks.push_back(v[3]), platen_ratio_.push_back(v[4]), platen_force_.push_back(v[5]);
+    }
+    started_ = !curve_.axial_stress.empty();
   }
 
   // Stress against axial, lateral and volumetric strain; below it, the cumulative bond breaks; the stage
@@ -217,6 +269,8 @@ class Report final : public Recorder {
   size_t first_event_ = 0, particles_ = 0;
   analysis::Curve curve_;
   std::vector<double> platen_ratio_, platen_force_;
+  bool started_ = false;
+  CsvWriter csv_;
 };
 
 }  // namespace

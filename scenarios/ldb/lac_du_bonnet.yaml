@@ -16,3 +16,4 @@ targets:
   cohesion:           {value: 30.0e6, unit: Pa, source: "Potyondy & Cundall 2004", confidence: literature}
   crack_initiation_ratio: {value: 0.45, range: [0.35, 0.55], unit: "sigma_ci / UCS", source: "Nicksiar & Martin 2013, Eng Geol 154 (0.42-0.47)", confidence: confirmed}
   ucs_to_tensile_ratio: {value: 21.5, minimum: 15, unit: "-", source: "200 / 9.3 (UCS / Brazilian)", confidence: derived}
+  ucs_to_direct_tensile_ratio: {value: 29.0, unit: "-", source: "200 / 6.9 (UCS / direct tension)", confidence: derived}

@@ -203,27 +203,8 @@ TEST_CASE("determinism: a bonded run breaks the same bonds in the same order on 
 
 TEST_CASE("resume: a killed run continues from its checkpoint to the same result", "[e2e][restart][slow]") {
   std::string out = test::temp_dir("biaxial_killed");
-  // Checkpoints every 2,000 steps; killed (SIGKILL, no chance to tidy up) once one is in the shear phase.
-  const std::string cmd = std::string(ROCKDEM_BINARY) + " run " + scenario + small + " --set checkpoint.every=2000 --quiet --out " +
-                          out + " > /dev/null 2>&1 & echo $!";
-  FILE* p = popen(cmd.c_str(), "r");
-  int pid = 0;
-  REQUIRE(fscanf(p, "%d", &pid) == 1);
-  pclose(p);
-  bool in_shear = false;
-  for (int k = 0; k < 3000 && !in_shear; ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    try {
-      if (std::filesystem::exists(out + "/checkpoint.h5")) in_shear = read_progress(out + "/checkpoint.h5").at("phase") == 1;
-    } catch (...) {
-    }
-  }
-  REQUIRE(in_shear);
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  REQUIRE_FALSE(std::filesystem::exists(out + "/series.csv"));  // the killed run left no half file
-  auto r = test::run_cli("resume " + out + " --quiet");
+  // Checkpoints every 2,000 steps; killed once one is in the shear phase.
+  auto r = test::kill_in_phase_then_resume("run " + scenario + small + " --set checkpoint.every=2000", out, 1);
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK(test::read_text(out + "/series.csv") == test::read_text(small_run() + "/series.csv"));

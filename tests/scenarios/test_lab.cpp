@@ -152,3 +152,14 @@ TEST_CASE("report: a bonded uniaxial test reports ordered marked stresses, its b
   for (size_t at = map.find("<line"); at != std::string::npos; at = map.find("<line", at + 1)) ++lines;
   CHECK(lines == size_t(broken));
 }
+
+TEST_CASE("resume: a lab test killed while loading resumes to the same report", "[e2e][restart][lab]") {
+  const YAML::Node whole = run_test("uniaxial.yaml", "resume_reference");
+  const std::string out = run_dir("resume_killed");
+  auto r = test::kill_in_phase_then_resume("run " + ldb + "uniaxial.yaml" + small + " --set checkpoint.every=1000", out, 1);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(test::read_text(out + "/curve.csv") == test::read_text(run_dir("resume_reference") + "/curve.csv"));
+  CHECK(test::read_text(out + "/report.json") == test::read_text(run_dir("resume_reference") + "/report.json"));
+  CHECK(test::read_text(out + "/events.csv") == test::read_text(run_dir("resume_reference") + "/events.csv"));
+}
