@@ -355,8 +355,9 @@ std::string run_suite(const std::string& path, const SuiteOptions& in) {
   const SuiteSpec spec = parse_suite(path, in.sets);
   SuiteOptions opt = in;
   if (opt.out_dir.empty()) opt.out_dir = unique_folder("runs/" + spec.name);
-  fs::create_directories(opt.out_dir);
   const YAML::Node targets = load_targets(spec.targets);
+  check_suite(path, in.sets);
+  fs::create_directories(opt.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<TestResult> results = run_tests(spec, opt);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -449,9 +450,16 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
   SuiteOptions opt = in;
   std::string stem = fs::path(path).stem().string();
   if (opt.out_dir.empty()) opt.out_dir = unique_folder("runs/compare-" + stem);
-  fs::create_directories(opt.out_dir);
   // One specimen cache for all laws: the specimen is built once and every law loads the same file.
   opt.specimen_cache = opt.out_dir;
+  // Every law's runs are built (validated) before any runs: a misspelt law must not cost the first law's time.
+  for (const auto& law : laws) {
+    std::vector<std::string> sets = opt.sets;
+    sets.push_back("law=" + law);
+    if (suite) check_suite(path, sets);
+    else Scenario::build(ConfigTree::load_file(path, sets));
+  }
+  fs::create_directories(opt.out_dir);
   std::vector<std::vector<TestResult>> per_law;
   std::vector<double> seconds;
   YAML::Node targets;

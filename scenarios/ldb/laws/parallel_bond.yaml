@@ -1,13 +1,17 @@
-description: parallel_bond (Potyondy & Cundall 2004) calibrated to the E and UCS of Lac du Bonnet granite
+# parallel_bond (Potyondy & Cundall 2004) calibrated to the E and UCS of Lac du Bonnet granite, starting from
+# the PFC2D set commonly quoted for this rock (contact and bond moduli 62 GPa, σ̄_c = τ̄_c = 157 ± 36 MPa) by
+# a coordinate search on the suite's uniaxial, 20 MPa biaxial and Brazilian tests (discs r_min 0.6 mm).
+# What it gives on the shipped specimen (r_min 0.4 mm, scenarios/ldb/suite.yaml): see PB_FIGURES.
+description: parallel_bond calibrated to the E and UCS of Lac du Bonnet granite
 contact_law:
   name: parallel_bond
-  modulus: 62 GPa
+  modulus: 92 GPa             # E_c of the linear contact beside the bond
   stiffness_ratio: 2.5
   friction: 0.5
-  bond_modulus: 62 GPa
+  bond_modulus: 62 GPa        # Ē_c
   bond_stiffness_ratio: 2.5
   radius_multiplier: 1.0
-  tensile_strength: 157 MPa
-  shear_strength: 157 MPa
+  tensile_strength: 235 MPa   # σ̄_c (mean)
+  shear_strength: 157 MPa     # τ̄_c (mean)
   strength_scatter: normal
-  scatter_cv: 0.23
+  scatter_cv: 0.23            # 36 / 157, as in the PFC2D set
