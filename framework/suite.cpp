@@ -50,6 +50,8 @@ std::string flow(const YAML::Node& n) {
   return em.c_str();
 }
 
+}  // namespace
+
 ParamTable suite_table() {
   ParamTable t;
   t.string("suite", "suite name (its folder is runs/NAME)");
@@ -60,7 +62,7 @@ ParamTable suite_table() {
   return t;
 }
 
-ParamTable test_table() {
+ParamTable suite_test_table() {
   ParamTable t;
   t.string("name", "test name (its subfolder)");
   t.string("scenario", "the test's scenario, relative to the suite");
@@ -68,6 +70,8 @@ ParamTable test_table() {
   t.string_list("set", "further overrides, as with --set").def_list({});
   return t;
 }
+
+namespace {
 
 SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& sets) {
   // Only `law=` applies to the suite file itself; every --set is handed on to the tests.
@@ -88,7 +92,7 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
   ConfigNode tests = root.child("tests");
   if (tests.size() == 0) tests.fail("a suite needs at least one test");
   for (size_t k = 0; k < tests.size(); ++k) {
-    Params tp = test_table().read(tests.at(k));
+    Params tp = suite_test_table().read(tests.at(k));
     TestEntry e;
     e.name = tp.str("name");
     for (const auto& other : spec.tests)

@@ -16,6 +16,11 @@ struct SuiteOptions {
   bool quiet = false;
 };
 
+class ParamTable;
+// The tables of a suite file and of its tests, for validation and `rockdem list suite`.
+ParamTable suite_table();
+ParamTable suite_test_table();
+
 // True when the file is a suite (its top level has `suite:`).
 bool is_suite_file(const std::string& path);
 

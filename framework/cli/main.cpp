@@ -24,7 +24,7 @@ const char* usage =
     "  rockdem check SCENARIO [--set key.path=value]...\n"
     "  rockdem resume RUN_FOLDER [--threads N] [--quiet]   continue a killed run from its checkpoint\n"
     "  rockdem contact TEST [--out DIR] [--set key.path=value]...   two-particle contact test\n"
-    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, contact_test\n"
+    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, suite, contact_test\n"
     "  rockdem bench [SCENARIO] [--json] [--set key.path=value]... [--threads N]\n";
 
 struct Args {
@@ -110,6 +110,10 @@ int cmd_list(const std::string& kind) {
   list("controller", c.controllers, "kind");
   list("recorder", c.recorders, "kind");
   list("modifier", c.modifiers, "kind");
+  if (want("suite")) {
+    print_table("suite", "a suite file (rockdem run SUITE): tests of one law, tabled beside lab targets", suite_table());
+    print_table("suite.tests", "one test of a suite", suite_test_table());
+  }
   if (want("contact_test")) {
     print_table("contact_test", "the two-particle contact test (rockdem contact)", contact_test_table());
     print_table("contact_test.path", "one leg of the path: displacement increments over `steps`, or a normal force reached and then held", contact_leg_table());

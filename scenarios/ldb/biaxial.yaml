@@ -7,8 +7,8 @@ law: jiang_bond
 targets: lac_du_bonnet.yaml
 seed: 1
 vars:
-  r_min: 0.4 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
-  r_max: 0.664 mm
+  r_min: 0.6 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
+  r_max: 0.996 mm
   confining: 10 MPa
 specimen: {packer: load, scenario: specimen.yaml, vars: {r_min: $r_min, r_max: $r_max}}
 recorders:

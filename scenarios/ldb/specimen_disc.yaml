@@ -4,8 +4,8 @@ name: ldb_specimen_disc
 seed: 7
 material: {density: 2630 kg/m^3}
 vars:
-  r_min: 0.4 mm
-  r_max: 0.664 mm
+  r_min: 0.6 mm
+  r_max: 0.996 mm
 contact_law: {name: linear, modulus: 60 GPa, stiffness_ratio: 2.5, friction: 0.1}
 specimen:
   packer: radius_expansion

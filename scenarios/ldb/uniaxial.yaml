@@ -1,4 +1,4 @@
-# Lac du Bonnet granite, uniaxial compression: the project's main job. The specimen (about 1,900 discs,
+# Lac du Bonnet granite, uniaxial compression: the project's main job. The specimen (about 830 discs,
 # 31.7 × 63.4 mm) is built once by specimen.yaml and reused; here it is bonded with the law `law` names
 # (laws/jiang_bond.yaml; try --set law=parallel_bond), its side walls are taken away, and the platens close
 # at 0.05 m/s each until the stress has fallen 30 % below the peak. report.md holds E, ν, UCS, σ_cc, σ_ci,
@@ -8,8 +8,8 @@ law: jiang_bond
 targets: lac_du_bonnet.yaml
 seed: 1
 vars:
-  r_min: 0.4 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
-  r_max: 0.664 mm
+  r_min: 0.6 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
+  r_max: 0.996 mm
 specimen: {packer: load, scenario: specimen.yaml, vars: {r_min: $r_min, r_max: $r_max}}
 recorders:
   - {kind: series, every: 200}

@@ -32,16 +32,18 @@ YAML::Node run_test(const std::string& scenario, const std::string& name, const 
 }  // namespace
 
 TEST_CASE("grip: the modulus in direct tension equals the modulus in compression of the same specimen", "[e2e][lab]") {
-  // Bonds are linear springs both ways, so before any break the two tests measure one elastic body: this checks
-  // the grips' stress (force over width) and strain (band separation) against the platens'.
-  const YAML::Node c = run_test("uniaxial.yaml", "grip_compression");
-  const YAML::Node t = run_test("tension.yaml", "grip_tension");
+  // jiang_bond's bonds are the same linear springs in tension and compression, so before any break the two tests
+  // measure one elastic body: this checks the grips' stress (force over width) and strain (the free length
+  // between the bands) against the platens'. Strong bonds keep the elastic window free of breaks.
+  const std::string strong = " --set contact_law.tensile_strength=500MPa --set contact_law.shear_strength=2GPa";
+  const YAML::Node c = run_test("uniaxial.yaml", "grip_compression", strong);
+  const YAML::Node t = run_test("tension.yaml", "grip_tension", strong);
   CHECK(t["test"].as<std::string>() == "direct_tension");
   const double ec = c["young_modulus"].as<double>(), et = t["young_modulus"].as<double>();
   INFO("E compression " << ec << ", E tension " << et);
   CHECK(std::abs(et / ec - 1) < 0.05);
   CHECK(t["tensile_strength"].as<double>() > 0);
-  CHECK(t["tensile_strength"].as<double>() < 0.5 * c["ucs"].as<double>());
+  CHECK(t["tensile_strength"].as<double>() < c["ucs"].as<double>());
   CHECK(c["specimen_hash"].as<std::string>() == t["specimen_hash"].as<std::string>());
 }
 
@@ -62,7 +64,7 @@ TEST_CASE("membrane: the boundary chain's pressure is the stress inside the spec
     return s.num(last, "sxx_contacts[Pa]") / 10e6;
   };
   const double coarse = contact_stress("membrane_coarse", " --set vars.r_min=0.8mm --set vars.r_max=1.328mm");
-  const double fine = contact_stress("membrane_fine", "");
+  const double fine = contact_stress("membrane_fine", " --set vars.r_min=0.4mm --set vars.r_max=0.664mm");
   INFO("contact stress xx / σ3: r_min 0.8 mm " << coarse << ", r_min 0.4 mm " << fine);
   // Across any vertical section the chain's forces add up to σ3·H·t exactly (the force balance of the part on
   // one side). The contact stress is a volume average: the chain pushes at the discs' centres, the area reaches
@@ -174,8 +176,14 @@ struct Band {
   double value, tolerance;  // relative, or absolute for the friction angle
 };
 
-const std::vector<Band> JIANG_BANDS = {};
-const std::vector<Band> PB_BANDS = {};
+// Measured with the shipped law files on this specimen. A different seed moves UCS by about 14 % (five seeds
+// of the main job: 160–228 MPa), so the bands are about that wide; a change of physics moves them further.
+const std::vector<Band> JIANG_BANDS = {{"young_modulus", 52.0e9, 0.20},      {"ucs", 193e6, 0.20},
+                                       {"direct_tensile_strength", 9.85e6, 0.20}, {"brazilian_strength", 29.5e6, 0.30},
+                                       {"friction_angle", 56.2, 6.0}};
+const std::vector<Band> PB_BANDS = {{"young_modulus", 67.8e9, 0.15},       {"poisson_ratio", 0.250, 0.15}, {"ucs", 215e6, 0.20},
+                                    {"direct_tensile_strength", 61.8e6, 0.20}, {"brazilian_strength", 38.3e6, 0.30},
+                                    {"friction_angle", 30.8, 6.0}};
 
 void check_bands(const YAML::Node& props, const std::vector<Band>& bands, const std::string& law) {
   for (const Band& b : bands) {
@@ -209,4 +217,9 @@ TEST_CASE("compare: the Lac du Bonnet suite with both laws on the identical spec
   for (const char* f : {"compare.svg", "cracks.svg"}) CHECK(std::filesystem::exists(out + "/" + f));
   check_bands(cmp["laws"]["jiang_bond"]["properties"], JIANG_BANDS, "jiang_bond");
   check_bands(cmp["laws"]["parallel_bond"]["properties"], PB_BANDS, "parallel_bond");
+  // What the normal-force-dependent bond is for: a steeper strength envelope and a much larger ratio of
+  // compressive to direct tensile strength than the parallel bond calibrated to the same E and UCS.
+  const YAML::Node jb = cmp["laws"]["jiang_bond"]["properties"], pb = cmp["laws"]["parallel_bond"]["properties"];
+  CHECK(jb["friction_angle"].as<double>() > pb["friction_angle"].as<double>() + 15);
+  CHECK(jb["ucs_to_direct_tensile_ratio"].as<double>() > 3 * pb["ucs_to_direct_tensile_ratio"].as<double>());
 }
