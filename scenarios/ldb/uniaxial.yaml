@@ -17,7 +17,7 @@ recorders:
 phases:
   - name: bond
     modifiers:
-      - {kind: bond_installer, gap: 0.01 mm}     # pairs closer than 1/40 of the smallest radius are bonded
+      - {kind: bond_installer, gap: 0.01 mm}     # pairs closer than 0.01 mm (1/60 of the smallest radius) are bonded
       - {kind: remove_walls, walls: [left, right]}
     stop: {equilibrium: 1.0e-3, max_steps: 50000}
     zero_velocities: true

@@ -1,7 +1,10 @@
 # jiang_bond with its log envelope, calibrated to Lac du Bonnet granite by a coordinate search over modulus,
 # stiffness ratio, strengths, rolling factor and residual friction on the suite's uniaxial, 20 MPa biaxial,
 # direct tension and Brazilian tests (discs r_min 0.6 mm), weighting each figure by its calibration band.
-# What it gives on the shipped specimen (r_min 0.4 mm, scenarios/ldb/suite.yaml): see JB_FIGURES.
+# What it gives on the shipped specimens (r_min 0.6 mm, scenarios/ldb/suite.yaml, seed 1): E 69.6 GPa, ν 0.68,
+# UCS 214 MPa, σ_ci/UCS 0.50, Brazilian 8.6 MPa, direct tension 9.9 MPa, φ 51.7°, c 37.8 MPa, σc/σt 25.0
+# (Brazilian) and 21.7 (direct). In band: E, UCS, σ_ci/UCS, Brazilian, σc/σt. Out: ν and the direct tensile
+# strength (early lateral damage; see the README), φ (7° short). The UCS moves ±14 % with the seed.
 description: jiang_bond (log envelope) calibrated to Lac du Bonnet granite
 contact_law:
   name: jiang_bond

@@ -1,7 +1,9 @@
 # parallel_bond (Potyondy & Cundall 2004) calibrated to the E and UCS of Lac du Bonnet granite, starting from
 # the PFC2D set commonly quoted for this rock (contact and bond moduli 62 GPa, σ̄_c = τ̄_c = 157 ± 36 MPa) by
-# a coordinate search on the suite's uniaxial, 20 MPa biaxial and Brazilian tests (discs r_min 0.6 mm).
-# What it gives on the shipped specimen (r_min 0.4 mm, scenarios/ldb/suite.yaml): see PB_FIGURES.
+# a coordinate search on E, ν and UCS (discs r_min 0.6 mm). What it gives on the shipped specimens (seed 1):
+# E 71.2 GPa, ν 0.31, UCS 197 MPa, σ_ci/UCS 0.70, Brazilian 11.2 MPa, direct tension 60.2 MPa, φ 33.0°,
+# c 54.4 MPa, σc/σt 17.6 (Brazilian) and 3.3 (direct tension): the flat envelope and the low ratio of
+# compressive to direct tensile strength known of the plain BPM.
 description: parallel_bond calibrated to the E and UCS of Lac du Bonnet granite
 contact_law:
   name: parallel_bond
