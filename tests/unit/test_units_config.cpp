@@ -109,3 +109,20 @@ TEST_CASE("docs: the parameter pages are what rockdem list prints (regenerate wi
     all += test::run_cli(std::string("list ") + kind).output;
   CHECK(body(test::read_text(root + "/components/PARAMETERS.md")) == all);
 }
+
+TEST_CASE("scenarios: every shipped scenario and suite passes rockdem check", "[config][cli]") {
+  const std::string root = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios";
+  int checked = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    const std::string path = e.path().string();
+    // Law parameter sets and lab targets are data that scenarios include; contact tests run with `contact`.
+    if (e.path().extension() != ".yaml" || path.find("/laws/") != std::string::npos || e.path().filename() == "lac_du_bonnet.yaml")
+      continue;
+    if (test::read_text(path).find("\ncontact_test:") != std::string::npos) continue;
+    auto r = test::run_cli("check " + path);
+    INFO(r.output);
+    CHECK(r.status == 0);
+    ++checked;
+  }
+  CHECK(checked >= 20);
+}
