@@ -13,6 +13,7 @@ struct SuiteOptions {
   std::vector<std::string> sets;      // --set overrides: `law=...` for the suite, all handed to every test
   std::string specimen_cache;         // default: out_dir
   int threads = 1;
+  int jobs = 1;                       // tests run at once, each in its own process
   bool quiet = false;
 };
 

@@ -19,8 +19,9 @@ namespace {
 const char* usage =
     "usage:\n"
     "  rockdem run SCENARIO [--out DIR] [--set key.path=value]... [--threads N] [--quiet] [--unsafe-lua]\n"
-    "  rockdem run SUITE [--out DIR] [--set law=NAME]...   a suite file (`suite:`): every test, one table\n"
-    "  rockdem compare SCENARIO|SUITE --laws a,b[,c] [--out DIR] [--set ...]   the same runs once per law, side by side\n"
+    "  rockdem run SUITE [--out DIR] [--set law=NAME]... [--jobs N]   a suite file (`suite:`): every test, one table\n"
+    "  rockdem compare SCENARIO|SUITE --laws a,b[,c] [--out DIR] [--set ...] [--jobs N]   once per law, side by side\n"
+    "  (--jobs N: tests at once, each in its own process; --specimen-cache DIR: where built specimens are kept)\n"
     "  rockdem check SCENARIO [--set key.path=value]...\n"
     "  rockdem resume RUN_FOLDER [--threads N] [--quiet]   continue a killed run from its checkpoint\n"
     "  rockdem contact TEST [--out DIR] [--set key.path=value]...   two-particle contact test\n"
@@ -30,6 +31,8 @@ const char* usage =
 struct Args {
   std::string command, scenario, out, kind;
   std::vector<std::string> laws;
+  std::string specimen_cache;
+  int jobs = 1;
   std::vector<std::string> sets;
   int threads = 1;
   bool quiet = false, json = false, unsafe_lua = false;
@@ -52,7 +55,16 @@ Args parse_args(int argc, char** argv) {
     };
     if (s == "--out") a.out = value("--out");
     else if (s == "--set") a.sets.push_back(value("--set"));
-    else if (s == "--laws") {
+    else if (s == "--specimen-cache") a.specimen_cache = value("--specimen-cache");
+    else if (s == "--jobs") {
+      std::string v = value("--jobs");
+      try {
+        a.jobs = std::stoi(v);
+      } catch (...) {
+        bad_usage("--jobs expects a whole number, got '" + v + "'");
+      }
+      if (a.jobs < 1) bad_usage("--jobs must be at least 1");
+    } else if (s == "--laws") {
       std::string v = value("--laws"), item;
       std::istringstream in(v);
       while (std::getline(in, item, ','))
@@ -185,7 +197,9 @@ SuiteOptions suite_options(const Args& a) {
   o.out_dir = a.out;
   o.sets = a.sets;
   o.threads = a.threads;
+  o.jobs = a.jobs;
   o.quiet = a.quiet;
+  o.specimen_cache = a.specimen_cache;
   return o;
 }
 
@@ -208,6 +222,7 @@ int cmd_run(const Args& a) {
   RunOptions opt;
   opt.quiet = a.quiet;
   opt.threads = a.threads;
+  opt.specimen_cache = a.specimen_cache;
   opt.out_dir = a.out.empty() ? [&] {
     std::string base = "runs/" + sc.name();
     std::string dir = base;

@@ -223,3 +223,19 @@ TEST_CASE("compare: the Lac du Bonnet suite with both laws on the identical spec
   CHECK(jb["friction_angle"].as<double>() > pb["friction_angle"].as<double>() + 15);
   CHECK(jb["ucs_to_direct_tensile_ratio"].as<double>() > 3 * pb["ucs_to_direct_tensile_ratio"].as<double>());
 }
+
+TEST_CASE("suite: two tests at once in their own processes give the same reports as one at a time", "[e2e][lab]") {
+  const std::string one = run_dir("suite_jobs1"), two = run_dir("suite_jobs2");
+  auto a = test::run_cli("run " + ldb + "suite.yaml" + small + " --out " + one);
+  auto b = test::run_cli("run " + ldb + "suite.yaml" + small + " --jobs 2 --out " + two);
+  INFO(a.output << b.output);
+  REQUIRE(a.status == 0);
+  REQUIRE(b.status == 0);
+  for (const char* t : {"uniaxial", "biaxial_5MPa", "biaxial_10MPa", "biaxial_20MPa", "direct_tension", "brazilian"}) {
+    INFO(t);
+    CHECK(test::read_text(one + "/" + t + "/report.json") == test::read_text(two + "/" + t + "/report.json"));
+  }
+  const YAML::Node s1 = YAML::LoadFile(one + "/suite.json"), s2 = YAML::LoadFile(two + "/suite.json");
+  CHECK(s1["properties"]["friction_angle"].as<double>() == s2["properties"]["friction_angle"].as<double>());
+  CHECK_THAT(test::read_text(two + "/suite.md"), Catch::Contains("| friction angle φ [°] |"));
+}
