@@ -53,32 +53,29 @@ Args parse_args(int argc, char** argv) {
       if (i + 1 >= argc) bad_usage(std::string(flag) + " needs a value");
       return argv[++i];
     };
+    // A count of at least one (threads, jobs).
+    auto count = [&](const char* flag) {
+      std::string v = value(flag);
+      int n = 0;
+      try {
+        n = std::stoi(v);
+      } catch (...) {
+        bad_usage(std::string(flag) + " expects a whole number, got '" + v + "'");
+      }
+      if (n < 1) bad_usage(std::string(flag) + " must be at least 1");
+      return n;
+    };
     if (s == "--out") a.out = value("--out");
     else if (s == "--set") a.sets.push_back(value("--set"));
+    else if (s.starts_with("--set=")) a.sets.push_back(s.substr(6));
     else if (s == "--specimen-cache") a.specimen_cache = value("--specimen-cache");
-    else if (s == "--jobs") {
-      std::string v = value("--jobs");
-      try {
-        a.jobs = std::stoi(v);
-      } catch (...) {
-        bad_usage("--jobs expects a whole number, got '" + v + "'");
-      }
-      if (a.jobs < 1) bad_usage("--jobs must be at least 1");
-    } else if (s == "--laws") {
+    else if (s == "--jobs") a.jobs = count("--jobs");
+    else if (s == "--threads") a.threads = count("--threads");
+    else if (s == "--laws") {
       std::string v = value("--laws"), item;
       std::istringstream in(v);
       while (std::getline(in, item, ','))
         if (!item.empty()) a.laws.push_back(item);
-    }
-    else if (s.starts_with("--set=")) a.sets.push_back(s.substr(6));
-    else if (s == "--threads") {
-      std::string v = value("--threads");
-      try {
-        a.threads = std::stoi(v);
-      } catch (...) {
-        bad_usage("--threads expects a whole number, got '" + v + "'");
-      }
-      if (a.threads < 1) bad_usage("--threads must be at least 1");
     } else if (s == "--quiet") a.quiet = true;
     else if (s == "--unsafe-lua") a.unsafe_lua = true;
     else if (s == "--json") a.json = true;
