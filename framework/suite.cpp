@@ -400,6 +400,40 @@ std::string unique_folder(const std::string& base) {
   return dir;
 }
 
+// The suite's report.json, with the keys of a test's report where they apply to the suite as a whole: the
+// uniaxial test's E, ν, UCS and marked stresses, the Brazilian strength as `tensile_strength`, the envelope's
+// φ (degrees) and c, σ_c/σ_t, and the bond breaks by mode summed over the tests.
+std::string suite_report(const SuiteSpec& spec, const std::vector<TestResult>& results, const Properties& props) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "{\n  \"suite\": \"" << spec.name << "\",\n  \"law\": \"" << spec.law << "\"";
+  const YAML::Node* uniaxial = nullptr;
+  for (const auto& r : results)
+    if (r.report && r.report["ucs"] && !uniaxial) uniaxial = &r.report;
+  if (uniaxial) {
+    os << ",\n  \"specimen_hash\": \"" << (*uniaxial)["specimen_hash"].Scalar() << "\"";
+    for (const char* key : {"young_modulus", "poisson_ratio", "ucs", "peak_stress", "sigma_cc", "sigma_ci", "sigma_cd"})
+      if (std::isfinite(get(*uniaxial, key))) os << ",\n  \"" << key << "\": " << get(*uniaxial, key);
+    os << ",\n  \"confining_stress\": 0";
+  }
+  const std::pair<const char*, const char*> from_props[] = {{"tensile_strength", "brazilian_strength"},
+                                                            {"direct_tensile_strength", "direct_tensile_strength"},
+                                                            {"friction_angle", "friction_angle"},
+                                                            {"cohesion", "cohesion"},
+                                                            {"ucs_to_tensile_ratio", "ucs_to_tensile_ratio"}};
+  for (const auto& [key, prop] : from_props)
+    if (props.count(prop) && std::isfinite(props.at(prop))) os << ",\n  \"" << key << "\": " << props.at(prop);
+  std::map<std::string, long> broken;
+  for (const auto& r : results)
+    if (r.report && r.report["bonds_broken"])
+      for (const auto& it : r.report["bonds_broken"]) broken[it.first.Scalar()] += it.second.as<long>();
+  os << ",\n  \"bonds_broken\": {";
+  bool first = true;
+  for (const auto& [mode, n] : broken) os << (first ? "" : ", ") << "\"" << mode << "\": " << n, first = false;
+  os << "}\n}\n";
+  return os.str();
+}
+
 }  // namespace
 
 bool is_suite_file(const std::string& path) {
@@ -478,6 +512,7 @@ std::string run_suite(const std::string& path, const SuiteOptions& in) {
   }
   if (!charts.empty()) write_whole(opt.out_dir + "/suite.svg", svg::document(charts));
   write_whole(opt.out_dir + "/suite.json", json.str());
+  write_whole(opt.out_dir + "/report.json", suite_report(spec, results, props));
   write_whole(opt.out_dir + "/suite.md", md.str());
   if (failed) throw SimulationError("suite " + spec.name + ": a test failed (see " + opt.out_dir + "/suite.md)");
   return opt.out_dir;

@@ -238,4 +238,9 @@ TEST_CASE("suite: two tests at once in their own processes give the same reports
   const YAML::Node s1 = YAML::LoadFile(one + "/suite.json"), s2 = YAML::LoadFile(two + "/suite.json");
   CHECK(s1["properties"]["friction_angle"].as<double>() == s2["properties"]["friction_angle"].as<double>());
   CHECK_THAT(test::read_text(two + "/suite.md"), Catch::Contains("| friction angle φ [°] |"));
+  // The suite's report.json has a test report's keys where they apply to the suite.
+  const YAML::Node rep = YAML::LoadFile(two + "/report.json");
+  for (const char* key : {"law", "specimen_hash", "young_modulus", "ucs", "tensile_strength", "friction_angle", "cohesion", "ucs_to_tensile_ratio"})
+    CHECK(rep[key]);
+  CHECK(rep["friction_angle"].as<double>() == s2["properties"]["friction_angle"].as<double>());
 }
