@@ -19,6 +19,8 @@ struct Chart {
   std::string title, x_label, y_label;
   std::vector<Line> lines;
   std::vector<std::pair<double, std::string>> marks;  // labelled vertical lines (stage bounds)
+  std::string y2_label;                               // a second y axis on the right, for `right`
+  std::vector<Line> right;                            // series drawn against the right axis (dashed)
 };
 
 namespace detail {
@@ -49,13 +51,16 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
       xmin = std::min(xmin, l.x[k]), xmax = std::max(xmax, l.x[k]);
       ymin = std::min(ymin, l.y[k]), ymax = std::max(ymax, l.y[k]);
     }
+  for (const auto& l : c.right)
+    for (size_t k = 0; k < l.x.size(); ++k)
+      if (std::isfinite(l.x[k])) xmin = std::min(xmin, l.x[k]), xmax = std::max(xmax, l.x[k]);
   if (xmin > xmax) xmin = 0, xmax = 1, ymin = 0, ymax = 1;
   if (xmax - xmin < 1e-300) xmax = xmin + 1;
   if (ymax - ymin < 1e-300) ymax = ymin + 1;
   const double xs = detail::nice_step(xmax - xmin, 6), ys = detail::nice_step(ymax - ymin, 6);
   xmin = std::floor(xmin / xs) * xs, xmax = std::ceil(xmax / xs) * xs;
   ymin = std::floor(ymin / ys) * ys, ymax = std::ceil(ymax / ys) * ys;
-  const double L = x0 + 70, R = x0 + w - 20, T = y0 + 30, B = y0 + h - 45;
+  const double L = x0 + 70, R = x0 + w - (c.right.empty() ? 20 : 70), T = y0 + 30, B = y0 + h - 45;
   auto px = [&](double x) { return L + (x - xmin) / (xmax - xmin) * (R - L); };
   auto py = [&](double y) { return B - (y - ymin) / (ymax - ymin) * (B - T); };
   std::string s;
@@ -74,11 +79,13 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
   s += "<text x='" + num((L + R) / 2) + "' y='" + num(B + 35) + "' text-anchor='middle' font-size='12'>" + c.x_label + "</text>\n";
   s += "<text transform='translate(" + num(x0 + 15) + "," + num((T + B) / 2) + ") rotate(-90)' text-anchor='middle' font-size='12'>" +
        c.y_label + "</text>\n";
-  for (const auto& [x, label] : c.marks) {
+  for (size_t m = 0; m < c.marks.size(); ++m) {
+    const auto& [x, label] = c.marks[m];
     if (!std::isfinite(x) || x < xmin || x > xmax) continue;
     s += "<line x1='" + num(px(x)) + "' y1='" + num(T) + "' x2='" + num(px(x)) + "' y2='" + num(B) +
          "' stroke='#888' stroke-dasharray='4,3'/>\n";
-    s += "<text x='" + num(px(x) + 3) + "' y='" + num(T + 12) + "' font-size='10' fill='#555'>" + label + "</text>\n";
+    // Staggered: stage bounds often lie close together.
+    s += "<text x='" + num(px(x) + 3) + "' y='" + num(T + 12 + 11 * double(m % 4)) + "' font-size='10' fill='#555'>" + label + "</text>\n";
   }
   for (size_t k = 0; k < c.lines.size(); ++k) {
     const Line& l = c.lines[k];
@@ -95,6 +102,29 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
     }
     s += "<text x='" + num(R - 10) + "' y='" + num(T + 16 + 14 * double(k)) + "' text-anchor='end' font-size='11' fill='" +
          detail::color(k) + "'>" + l.name + "</text>\n";
+  }
+  if (!c.right.empty()) {
+    double y2max = 0;
+    for (const auto& l : c.right)
+      for (double y : l.y)
+        if (std::isfinite(y)) y2max = std::max(y2max, y);
+    if (y2max <= 0) y2max = 1;
+    const double y2s = detail::nice_step(y2max, 5);
+    y2max = std::ceil(y2max / y2s) * y2s;
+    auto py2 = [&](double y) { return B - y / y2max * (B - T); };
+    for (double y = 0; y <= y2max + 0.5 * y2s; y += y2s)
+      s += "<text x='" + num(R + 5) + "' y='" + num(py2(y) + 4) + "' font-size='11' fill='#555'>" + num(y) + "</text>\n";
+    s += "<text transform='translate(" + num(x0 + w - 12) + "," + num((T + B) / 2) + ") rotate(90)' text-anchor='middle' font-size='12' fill='#555'>" +
+         c.y2_label + "</text>\n";
+    for (size_t k = 0; k < c.right.size(); ++k) {
+      const Line& l = c.right[k];
+      std::string pts;
+      for (size_t q = 0; q < l.x.size(); ++q)
+        if (std::isfinite(l.x[q]) && std::isfinite(l.y[q])) pts += num(px(l.x[q])) + "," + num(py2(l.y[q])) + " ";
+      s += "<polyline fill='none' stroke='#555' stroke-dasharray='5,3' stroke-width='1.2' points='" + pts + "'/>\n";
+      s += "<text x='" + num(R - 10) + "' y='" + num(T + 16 + 14 * double(c.lines.size() + k)) + "' text-anchor='end' font-size='11' fill='#555'>" +
+           l.name + " (right axis, dashed)</text>\n";
+    }
   }
   return s;
 }

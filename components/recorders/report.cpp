@@ -235,14 +235,12 @@ class Report final : public Recorder {
     started_ = !curve_.axial_stress.empty();
   }
 
-  // Stress against axial, lateral and volumetric strain; below it, the cumulative bond breaks; the stage
-  // bounds marked on both (compression).
+  // Stress against axial, lateral and volumetric strain, the cumulative bond breaks against the axial strain on a
+  // second axis, the stage bounds marked (compression).
   void write_picture(const analysis::Marked* mk, const std::string& stress_label) const {
-    svg::Chart curves{"stress against strain", std::string("strain [%] (") + (test_ == Test::tension ? "extension" : "compression") + " positive)",
-                      stress_label, {}, {}};
-    svg::Line ax{"axial", {}, {}}, lat{"lateral", {}, {}}, vol{"volumetric", {}, {}};
-    svg::Chart breaks{"cumulative bond breaks", "axial strain [%]", "bond breaks", {}, {}};
-    svg::Line br{"breaks", {}, {}};
+    svg::Chart curves{"stress against strain, bond breaks", std::string("strain [%] (") + (test_ == Test::tension ? "extension" : "compression") + " positive)",
+                      stress_label, {}, {}, "cumulative bond breaks", {}};
+    svg::Line ax{"axial", {}, {}}, lat{"lateral", {}, {}}, vol{"volumetric", {}, {}}, br{"bond breaks", {}, {}};
     for (size_t k = 0; k < curve_.axial_stress.size(); ++k) {
       const double s = curve_.axial_stress[k] / 1e6;
       ax.x.push_back(100 * curve_.axial_strain[k]), ax.y.push_back(s);
@@ -252,13 +250,12 @@ class Report final : public Recorder {
     }
     curves.lines = {ax, lat, vol};
     if (test_ == Test::brazilian) curves.lines = {ax};
-    breaks.lines = {br};
+    curves.right = {br};
     if (mk) {
       const char* names[4] = {"σcc", "σci", "σcd", "peak"};
-      for (int k = 0; k < 4; ++k) breaks.marks.push_back({100 * mk->stages[size_t(k)].strain_to, names[k]});
       for (int k = 0; k < 4; ++k) curves.marks.push_back({100 * mk->stages[size_t(k)].strain_to, names[k]});
     }
-    write(dir_ + "/report.svg", svg::document({curves, breaks}));
+    write(dir_ + "/report.svg", svg::document({curves}, 720, 420));
   }
 
   std::string phase_;
