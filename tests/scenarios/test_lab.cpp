@@ -244,3 +244,16 @@ TEST_CASE("suite: two tests at once in their own processes give the same reports
     CHECK(rep[key]);
   CHECK(rep["friction_angle"].as<double>() == s2["properties"]["friction_angle"].as<double>());
 }
+
+TEST_CASE("membrane: a biaxial test with the flexible boundary, both laws, confinement strengthens", "[e2e][lab]") {
+  for (const char* law : {"jiang_bond", "parallel_bond"}) {
+    INFO(law);
+    const std::string set = std::string(" --set law=") + law;
+    const YAML::Node confined = run_test("biaxial_membrane.yaml", std::string("membrane_biaxial_") + law, set);
+    const YAML::Node free = run_test("uniaxial.yaml", std::string("membrane_uniaxial_") + law, set);
+    CHECK(confined["confining_stress"].as<double>() == Approx(10e6).epsilon(1e-9));
+    CHECK_FALSE(confined["ucs"]);  // confined: a peak stress, not a UCS
+    CHECK(confined["peak_stress"].as<double>() > free["ucs"].as<double>() + 10e6);
+    CHECK(confined["young_modulus"].as<double>() == Approx(free["young_modulus"].as<double>()).epsilon(0.25));
+  }
+}
