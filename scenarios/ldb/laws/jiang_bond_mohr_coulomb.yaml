@@ -1,12 +1,13 @@
 # jiang_bond with the Mohr–Coulomb envelope (R_s = c_b·B·t + F_n·tan φ_b, capped at R_c): the same law with a
 # linear instead of a logarithmic normal-force dependence, calibrated the same way (coordinate search, discs
-# r_min 0.6 mm). What it gives on the shipped specimens (seed 1): E 59.6 GPa, ν 0.99, UCS 211 MPa, σ_ci/UCS
-# 0.46, Brazilian 8.2 MPa, direct tension 7.1 MPa, φ 56.1°, c 32.2 MPa, σc/σt 25.6 (Brazilian) and 29.8
-# (direct). Out of band: E (14 % low) and ν.
+# r_min 0.6 mm). What it gives on the shipped specimens (seed 1): E 72.4 GPa, ν 0.92, UCS 209 MPa, σ_ci/UCS
+# 0.47, Brazilian 9.2 MPa, direct tension 7.1 MPa, φ 53.1°, c 37.9 MPa, σc/σt 22.6 (Brazilian) and 29.4
+# (direct). Out of band: ν (early lateral damage, see the README) and φ (5.9° short). Seeds 2–4 give UCS
+# 193–219 MPa and E 42–67 GPa: E is measured where the damage has begun, so it scatters.
 description: jiang_bond (Mohr–Coulomb envelope) calibrated to Lac du Bonnet granite
 contact_law:
   name: jiang_bond
-  modulus: 140 GPa
+  modulus: 165 GPa
   stiffness_ratio: 2.0
   width_factor: 1.0
   tensile_strength: 37 MPa
