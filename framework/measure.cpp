@@ -6,6 +6,21 @@
 
 namespace rockdem {
 
+namespace {
+
+// A mean trimmed of the largest and smallest tenth: a disc that comes loose from a free side (an unbonded disc
+// the walls held) moves its own slice or pair, and a plain mean would carry that jump into the lateral strain,
+// while a median would not see the specimen bulge.
+double trimmed_mean(std::vector<double>& v) {
+  std::sort(v.begin(), v.end());
+  const size_t cut = v.size() / 10;
+  double sum = 0;
+  for (size_t k = cut; k < v.size() - cut; ++k) sum += v[k];
+  return sum / double(v.size() - 2 * cut);
+}
+
+}  // namespace
+
 Extent specimen_extent(const Scene& s) {
   const Particles& p = s.particles;
   Extent e;
@@ -34,15 +49,7 @@ Extent specimen_extent(const Scene& s) {
       std::vector<double> widths;
       for (size_t k = 0; k < n; ++k)
         if (mx[k] > mn[k]) widths.push_back(mx[k] - mn[k]);
-      if (widths.empty()) return fallback;
-      // A mean trimmed of the widest and narrowest tenth: a disc that comes loose from a free side (an unbonded
-      // disc the walls held) moves its own slice, and a plain mean would carry that jump into the lateral
-      // strain, while a median would not see the specimen bulge.
-      std::sort(widths.begin(), widths.end());
-      const size_t cut = widths.size() / 10;
-      double sum = 0;
-      for (size_t k = cut; k < widths.size() - cut; ++k) sum += widths[k];
-      return sum / double(widths.size() - 2 * cut);
+      return widths.empty() ? fallback : trimmed_mean(widths);
     };
     if (!s.box.has_sides()) e.width = sliced(0, e.width);
     if (!s.box.has_platens()) e.height = sliced(1, e.height);
@@ -84,24 +91,23 @@ void boundary_discs(const Particles& p, int along, std::vector<uint32_t>& low, s
     if (mn[k] >= 0 && mn[k] != mx[k]) low.push_back(uint32_t(mn[k])), high.push_back(uint32_t(mx[k]));
 }
 
-// Mean extent between the followed pairs, trimmed of the widest and narrowest tenth: a disc that comes loose
-// from a free side moves its own pair only.
+// Mean extent between the followed pairs (trimmed).
 double followed_extent(const Particles& p, int along, const std::vector<uint32_t>& low, const std::vector<uint32_t>& high) {
   std::vector<double> w;
   for (size_t k = 0; k < low.size(); ++k)
     w.push_back(p.pos[high[k]][along] + p.radius[high[k]] - (p.pos[low[k]][along] - p.radius[low[k]]));
-  if (w.empty()) return 0;
-  std::sort(w.begin(), w.end());
-  const size_t cut = w.size() / 10;
-  double sum = 0;
-  for (size_t k = cut; k < w.size() - cut; ++k) sum += w[k];
-  return sum / double(w.size() - 2 * cut);
+  return w.empty() ? 0 : trimmed_mean(w);
 }
 
+// Walls where there are walls, the followed discs on free sides; the sliced extent only for a free side the
+// reference does not follow.
 Extent extent_from(const Scene& s, const StrainReference& ref) {
-  Extent e = specimen_extent(s);
-  if (!ref.left.empty()) e.width = followed_extent(s.particles, 0, ref.left, ref.right);
-  if (!ref.bottom.empty()) e.height = followed_extent(s.particles, 1, ref.bottom, ref.top);
+  const bool width_free = !s.box.has_sides() && ref.left.empty(), height_free = !s.box.has_platens() && ref.bottom.empty();
+  Extent e = width_free || height_free ? specimen_extent(s) : Extent{};
+  if (s.box.has_sides()) e.width = s.box.width(s.walls);
+  else if (!ref.left.empty()) e.width = followed_extent(s.particles, 0, ref.left, ref.right);
+  if (s.box.has_platens()) e.height = s.box.height(s.walls);
+  else if (!ref.bottom.empty()) e.height = followed_extent(s.particles, 1, ref.bottom, ref.top);
   return e;
 }
 
