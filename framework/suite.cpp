@@ -151,6 +151,7 @@ Properties properties_of(const std::vector<TestResult>& results, std::vector<std
       }
     } else if (is_test(rep, "brazilian")) {
       p["brazilian_strength"] = get(rep, "tensile_strength");
+      p["brazilian_split"] = rep["split_through_centre"] && rep["split_through_centre"].as<bool>() ? 1 : 0;
     } else if (is_test(rep, "direct_tension")) {
       p["direct_tensile_strength"] = get(rep, "tensile_strength");
     }
@@ -161,8 +162,8 @@ Properties properties_of(const std::vector<TestResult>& results, std::vector<std
     p["cohesion"] = mc.cohesion;
     p["envelope_r2"] = mc.r2;
   }
-  if (p.count("ucs") && p.count("brazilian_strength")) p["ucs_to_tensile_ratio"] = p["ucs"] / p["brazilian_strength"];
-  else if (p.count("ucs") && p.count("direct_tensile_strength")) p["ucs_to_tensile_ratio"] = p["ucs"] / p["direct_tensile_strength"];
+  // A disc that failed under a platen has no Brazilian strength to divide by.
+  if (p.count("ucs") && p.count("brazilian_strength") && p["brazilian_split"] > 0) p["ucs_to_tensile_ratio"] = p["ucs"] / p["brazilian_strength"];
   if (p.count("ucs") && p.count("direct_tensile_strength")) p["ucs_to_direct_tensile_ratio"] = p["ucs"] / p["direct_tensile_strength"];
   if (peaks) *peaks = envelope;
   return p;
@@ -239,11 +240,16 @@ std::string table(const std::vector<std::string>& columns, const std::vector<Pro
     const YAML::Node t = targets ? targets[s.key] : YAML::Node();
     const double lab = t && t["value"] && t["value"].IsScalar() ? t["value"].as<double>() : std::nan("");
     md << "| " << s.label << (s.unit[0] ? std::string(" [") + s.unit + "]" : "") << " |";
-    for (const auto& p : props) md << " " << fmt(p.count(s.key) ? p.at(s.key) / s.scale : std::nan("")) << " |";
+    // A Brazilian test that did not split through the centre is shown, marked, and judged invalid.
+    auto invalid = [&](const Properties& p) {
+      return std::string(s.key) == "brazilian_strength" && p.count("brazilian_split") && p.at("brazilian_split") == 0;
+    };
+    for (const auto& p : props)
+      md << " " << fmt(p.count(s.key) ? p.at(s.key) / s.scale : std::nan("")) << (invalid(p) ? " (failed under a platen)" : "") << " |";
     md << " " << fmt(lab / s.scale) << " | " << band(t, s) << " |";
     for (const auto& p : props) {
       const double v = p.count(s.key) ? p.at(s.key) : std::nan("");
-      md << " " << fmt(v / lab, 3) << " | " << verdict(t, v) << " |";
+      md << " " << fmt(v / lab, 3) << " | " << (invalid(p) ? "invalid" : verdict(t, v)) << " |";
     }
     md << " " << (t && t["source"] ? t["source"].Scalar() : "") << " |\n";
   }

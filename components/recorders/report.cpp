@@ -54,16 +54,22 @@ class Report final : public Recorder {
       particles_ = s.particles.size();
       thickness_ = s.thickness;
       // The disc's diameter across the loading direction (its full extent, not the sliced mean width).
-      double lo = 1e300, hi = -1e300;
-      for (size_t i = 0; i < s.particles.size(); ++i)
-        lo = std::min(lo, s.particles.pos[i].x() - s.particles.radius[i]),
-        hi = std::max(hi, s.particles.pos[i].x() + s.particles.radius[i]);
+      double lo = 1e300, hi = -1e300, bottom = 1e300, top = -1e300;
+      for (size_t i = 0; i < s.particles.size(); ++i) {
+        const Vec2& x = s.particles.pos[i];
+        const double r = s.particles.radius[i];
+        lo = std::min(lo, x.x() - r), hi = std::max(hi, x.x() + r);
+        bottom = std::min(bottom, x.y() - r), top = std::max(top, x.y() + r);
+      }
       diameter_ = hi - lo;
+      centre_x_ = 0.5 * (lo + hi);
+      centre_y_ = 0.5 * (bottom + top);
       if (!dir_.empty()) {
         std::ostringstream meta;
         meta.precision(17);
         meta << "# law=" << law_ << " specimen_hash=" << hash_ << " confining=" << confining_ << " first_event=" << first_event_
-             << " particles=" << particles_ << " diameter=" << diameter_ << " thickness=" << thickness_;
+             << " particles=" << particles_ << " diameter=" << diameter_ << " thickness=" << thickness_
+             << " centre_x=" << centre_x_ << " centre_y=" << centre_y_;
         csv_.open(dir_ + "/curve.csv", {meta.str() + "\naxial_strain", "lateral_strain", "stress", "bond_breaks", "platen_ratio", "platen_force"});
       }
     }
@@ -102,7 +108,7 @@ class Report final : public Recorder {
     md << "# Report: " << test_name << " (phase " << phase_ << ")\n\nlaw `" << law_ << "`, " << particles_
        << " particles, specimen hash `" << hash_ << "`\n\n| property | value |\n|---|---|\n";
     try {
-      if (test_ == Test::brazilian) brazilian(json, md);
+      if (test_ == Test::brazilian) brazilian(json, md, sim);
       else if (test_ == Test::tension) tension(json, md);
       else compression(json, md);
     } catch (const std::exception& ex) {
@@ -170,16 +176,26 @@ class Report final : public Recorder {
     write_picture(nullptr, "tensile stress [MPa]");
   }
 
-  void brazilian(std::ostringstream& json, std::ostringstream& md) const {
+  void brazilian(std::ostringstream& json, std::ostringstream& md, const Simulation& sim) const {
     const size_t ip = size_t(std::max_element(platen_force_.begin(), platen_force_.end()) - platen_force_.begin());
     const double p = platen_force_[ip];
     if (!(p > 0)) throw std::runtime_error("the platens carried no load");
     const double st = analysis::brazilian_strength(p, diameter_, thickness_);
+    // Valid as in the lab only when the disc split through its centre: breaks within D/4 of the centre. A disc
+    // that failed under a platen (a point load crushing its pole) gives a load that 2P/(πDt) misreads.
+    size_t central = 0;
+    for (size_t k = first_event_; k < sim.events.size(); ++k)
+      if (std::hypot(sim.events[k].point.x() - centre_x_, sim.events[k].point.y() - centre_y_) < 0.25 * diameter_) ++central;
+    const bool split = central > 0;
     json << "  \"tensile_strength\": " << st << ",\n  \"peak_load\": " << p << ",\n  \"diameter\": " << diameter_
-         << ",\n  \"peak_strain\": " << curve_.axial_strain[ip] << ",\n";
+         << ",\n  \"peak_strain\": " << curve_.axial_strain[ip] << ",\n  \"central_breaks\": " << central
+         << ",\n  \"split_through_centre\": " << (split ? "true" : "false") << ",\n";
+
     md << "| Brazilian tensile strength σ_t = 2P/(πDt) | " << st / 1e6 << " MPa |\n| peak load P | " << p / 1e3
        << " kN |\n| disc diameter D | " << diameter_ * 1e3 << " mm |\n| thickness t | " << thickness_
-       << " m |\n\n![Brazilian stress 2P/(πDt) and bond breaks](report.svg)\n";
+       << " m |\n| bonds broken within D/4 of the centre | " << central << " |\n\n"
+       << (split ? "" : "**Not a valid Brazilian test: no bond broke near the centre; the disc failed under a platen.**\n\n")
+       << "![Brazilian stress 2P/(πDt) and bond breaks](report.svg)\n";
     write_picture(nullptr, "2P/(πDt) [MPa]");
   }
 
@@ -222,6 +238,8 @@ class Report final : public Recorder {
       else if (k == "particles") particles_ = std::stoul(v);
       else if (k == "diameter") diameter_ = std::stod(v);
       else if (k == "thickness") thickness_ = std::stod(v);
+      else if (k == "centre_x") centre_x_ = std::stod(v);
+      else if (k == "centre_y") centre_y_ = std::stod(v);
     }
     std::getline(lines, line);  // column names
     while (std::getline(lines, line)) {
@@ -262,7 +280,7 @@ class Report final : public Recorder {
   Test test_;
   std::string dir_, law_, hash_;
   uint64_t every_;
-  double lo_, hi_, confining_ = 0, diameter_ = 0, thickness_ = 1;
+  double lo_, hi_, confining_ = 0, diameter_ = 0, thickness_ = 1, centre_x_ = 0, centre_y_ = 0;
   size_t first_event_ = 0, particles_ = 0;
   analysis::Curve curve_;
   std::vector<double> platen_ratio_, platen_force_;

@@ -84,6 +84,9 @@ TEST_CASE("brazilian: the report's strength is 2P/(πDt) of the recorded peak lo
   CHECK(d > 0.028);
   CHECK(d < 0.0335);
   CHECK(b["particles"].as<int>() < 0.85 * 470);
+  // jiang_bond's disc splits along the loaded diameter, as a valid lab test does.
+  CHECK(b["split_through_centre"].as<bool>());
+  CHECK(b["central_breaks"].as<int>() > 0);
 }
 
 TEST_CASE("specimen cache: a specimen scenario is built once, reused, and gives every law the same start", "[e2e][lab]") {
