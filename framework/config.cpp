@@ -126,6 +126,18 @@ bool ConfigNode::as_bool() const {
 
 // ---------------------------------------------------------------------------------------------------------
 
+std::vector<std::string> vars_overrides(const ConfigNode& vars) {
+  std::vector<std::string> sets;
+  if (!vars.defined()) return sets;
+  if (!vars.is_map()) vars.fail("expected a map of name: value");
+  for (const auto& k : vars.keys()) {
+    YAML::Emitter em;
+    em << YAML::Flow << vars.child(k).yaml();
+    sets.push_back("vars." + k + "=" + em.c_str());
+  }
+  return sets;
+}
+
 ConfigNode ConfigTree::from_yaml(YAML::Node root, const std::string& label) {
   auto src = std::make_shared<SourceInfo>();
   src->file = label;

@@ -72,6 +72,10 @@ class ConfigNode {
   friend class ConfigTree;
 };
 
+// A `vars: {name: value}` block as the --set overrides "vars.name=value" that hand it to another scenario
+// (none when the block is absent; a block that is not a map fails with its location).
+std::vector<std::string> vars_overrides(const ConfigNode& vars);
+
 // Loads a scenario file and applies --set overrides. Malformed YAML and missing files are ConfigErrors.
 class ConfigTree {
  public:

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "framework/errors.hpp"
+#include "framework/file_io.hpp"
 #include "framework/scenario.hpp"
 #include "framework/svg_plot.hpp"
 
@@ -230,14 +231,7 @@ std::vector<ContactRun> ContactTest::run() const {
 
 void ContactTest::write(const std::string& dir, const std::vector<ContactRun>& runs) const {
   std::filesystem::create_directories(dir);
-  auto whole = [&](const std::string& name, const std::string& text) {
-    const std::string path = dir + "/" + name;
-    {
-      std::ofstream out(path + ".part");
-      out << text;
-    }
-    std::filesystem::rename(path + ".part", path);
-  };
+  auto whole = [&](const std::string& name, const std::string& text) { write_whole(dir + "/" + name, text); };
   std::ostringstream csv, events, summary;
   csv << std::setprecision(10) << "run,leg,step,normal_displacement[m],shear_displacement[m],rotation[rad],"
       << "normal_force[N],shear_force[N],moment[N*m],status\n";

@@ -1,6 +1,6 @@
 #include "framework/particles.hpp"
 
-#include <cstdio>
+#include "framework/file_io.hpp"
 
 namespace rockdem {
 
@@ -22,16 +22,8 @@ void Particles::permute(const std::vector<uint32_t>& order) {
 }
 
 std::string state_hash(const Particles& p) {
-  uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void* data, size_t n) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
-  };
-  mix(p.pos.data(), p.pos.size() * sizeof(Vec2));
-  mix(p.radius.data(), p.radius.size() * sizeof(double));
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
-  return buf;
+  const uint64_t h = fnv1a(p.pos.data(), p.pos.size() * sizeof(Vec2));
+  return hex64(fnv1a(p.radius.data(), p.radius.size() * sizeof(double), h));
 }
 
 }  // namespace rockdem

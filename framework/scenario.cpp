@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "framework/errors.hpp"
+#include "framework/file_io.hpp"
 #include "framework/hdf5_io.hpp"
 #include "framework/lua_bridge.hpp"
 
@@ -113,14 +114,6 @@ std::string unique_dir(const std::string& base) {
   return dir;
 }
 
-void write_whole(const std::string& path, const std::string& text) {
-  {
-    std::ofstream out(path + ".part");
-    out << text;
-    if (!out) throw SimulationError(path + ": cannot write");
-  }
-  std::filesystem::rename(path + ".part", path);
-}
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 #include "components/analysis/macro_properties.hpp"
 #include "framework/config.hpp"
 #include "framework/errors.hpp"
+#include "framework/file_io.hpp"
 #include "framework/scenario.hpp"
 #include "framework/svg_plot.hpp"
 
@@ -45,12 +46,6 @@ struct TestResult {
 
 // The properties a suite (or a single test) yields, by the keys of the targets file.
 using Properties = std::map<std::string, double>;
-
-std::string flow(const YAML::Node& n) {
-  YAML::Emitter em;
-  em << YAML::Flow << n;
-  return em.c_str();
-}
 
 }  // namespace
 
@@ -102,25 +97,12 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
     e.scenario = (fs::path(spec.folder) / tp.str("scenario")).string();
     if (!fs::is_regular_file(e.scenario)) tp.node("scenario").fail("no such scenario '" + e.scenario + "'");
     e.sets = tp.list("set");
-    ConfigNode vars = tests.at(k).child("vars");
-    if (vars.defined()) {
-      if (!vars.is_map()) vars.fail("expected a map of name: value");
-      for (const auto& v : vars.keys()) e.sets.push_back("vars." + v + "=" + flow(vars.child(v).yaml()));
-    }
+    for (const auto& set : vars_overrides(tests.at(k).child("vars"))) e.sets.push_back(set);
     e.sets.push_back("law=" + spec.law);
     for (const auto& s : sets) e.sets.push_back(s);
     spec.tests.push_back(e);
   }
   return spec;
-}
-
-void write_whole(const std::string& path, const std::string& text) {
-  {
-    std::ofstream out(path + ".part");
-    out << text;
-    if (!out) throw SimulationError(path + ": cannot write");
-  }
-  fs::rename(path + ".part", path);
 }
 
 double get(const YAML::Node& n, const char* key) {
@@ -367,10 +349,14 @@ void run_in_processes(const SuiteSpec& spec, const SuiteOptions& opt, std::vecto
   }
 }
 
-std::vector<TestResult> run_tests(const SuiteSpec& spec, const SuiteOptions& opt) {
-  // Every test is built (validated) before any runs: a typo in the last one must not cost the others' time.
+// Every test is built (validated) before any runs: a typo in the last one must not cost the others' time.
+std::vector<Scenario> build_tests(const SuiteSpec& spec) {
   std::vector<Scenario> built;
   for (const auto& t : spec.tests) built.push_back(Scenario::build(ConfigTree::load_file(t.scenario, t.sets)));
+  return built;
+}
+
+std::vector<TestResult> run_tests(const SuiteSpec& spec, std::vector<Scenario>& built, const SuiteOptions& opt) {
   std::vector<TestResult> results(spec.tests.size());
   for (size_t k = 0; k < spec.tests.size(); ++k) {
     results[k].name = spec.tests[k].name;
@@ -453,8 +439,7 @@ bool is_suite_file(const std::string& path) {
 }
 
 void check_suite(const std::string& path, const std::vector<std::string>& sets) {
-  const SuiteSpec spec = parse_suite(path, sets);
-  for (const auto& t : spec.tests) Scenario::build(ConfigTree::load_file(t.scenario, t.sets));
+  build_tests(parse_suite(path, sets));
 }
 
 std::string run_suite(const std::string& path, const SuiteOptions& in) {
@@ -462,10 +447,10 @@ std::string run_suite(const std::string& path, const SuiteOptions& in) {
   SuiteOptions opt = in;
   if (opt.out_dir.empty()) opt.out_dir = unique_folder("runs/" + spec.name);
   const YAML::Node targets = load_targets(spec.targets);
-  check_suite(path, in.sets);
+  std::vector<Scenario> built = build_tests(spec);
   fs::create_directories(opt.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<TestResult> results = run_tests(spec, opt);
+  const std::vector<TestResult> results = run_tests(spec, built, opt);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<std::pair<double, double>> peaks;
   const Properties props = properties_of(results, &peaks);
@@ -560,35 +545,35 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
   // One specimen cache for all laws: the specimen is built once and every law loads the same file.
   opt.specimen_cache = opt.out_dir;
   // Every law's runs are built (validated) before any runs: a misspelt law must not cost the first law's time.
+  // A single scenario is run as a suite of one test.
+  std::vector<SuiteSpec> specs;
+  std::vector<std::vector<Scenario>> built;
+  YAML::Node targets;
   for (const auto& law : laws) {
     std::vector<std::string> sets = opt.sets;
     sets.push_back("law=" + law);
-    if (suite) check_suite(path, sets);
-    else Scenario::build(ConfigTree::load_file(path, sets));
-  }
-  fs::create_directories(opt.out_dir);
-  std::vector<std::vector<TestResult>> per_law;
-  std::vector<double> seconds;
-  YAML::Node targets;
-  for (const auto& law : laws) {
-    SuiteOptions lo = opt;
-    lo.out_dir = opt.out_dir + "/" + law;
-    lo.sets.push_back("law=" + law);
-    const auto t0 = std::chrono::steady_clock::now();
     if (suite) {
-      const SuiteSpec spec = parse_suite(path, lo.sets);
-      targets = load_targets(spec.targets);
-      fs::create_directories(lo.out_dir);
-      per_law.push_back(run_tests(spec, lo));
+      specs.push_back(parse_suite(path, sets));
+      targets = load_targets(specs.back().targets);
     } else {
       SuiteSpec one;
       one.name = stem;
       one.law = law;
-      one.tests.push_back({stem, path, lo.sets});
-      per_law.push_back(run_tests(one, lo));
+      one.tests.push_back({stem, path, sets});
+      specs.push_back(one);
       const YAML::Node root = YAML::LoadFile(path);
       if (root["targets"]) targets = load_targets((fs::path(path).parent_path() / root["targets"].Scalar()).string());
     }
+    built.push_back(build_tests(specs.back()));
+  }
+  std::vector<std::vector<TestResult>> per_law;
+  std::vector<double> seconds;
+  for (size_t k = 0; k < laws.size(); ++k) {
+    SuiteOptions lo = opt;
+    lo.out_dir = opt.out_dir + "/" + laws[k];
+    fs::create_directories(lo.out_dir);
+    const auto t0 = std::chrono::steady_clock::now();
+    per_law.push_back(run_tests(specs[k], built[k], lo));
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::vector<Properties> props;

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "framework/errors.hpp"
+#include "framework/file_io.hpp"
 #include "framework/hdf5_io.hpp"
 #include "framework/registry.hpp"
 #include "framework/scenario.hpp"
@@ -16,14 +17,6 @@
 namespace rockdem {
 
 namespace {
-
-std::string text_hash(const std::string& text) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
-  return buf;
-}
 
 struct Builder {
   std::string scenario_path, state, name, config_hash;
@@ -113,15 +106,7 @@ void register_load(Catalog& c) {
                      Builder b;
                      b.scenario_path = relative_to(ctx, p.str("scenario"));
                      b.state = p.str("state");
-                     ConfigNode vars = p.block().child("vars");
-                     if (vars.defined()) {
-                       if (!vars.is_map()) vars.fail("expected a map of name: value");
-                       for (const auto& k : vars.keys()) {
-                         YAML::Emitter em;
-                         em << YAML::Flow << vars.child(k).yaml();
-                         b.sets.push_back("vars." + k + "=" + em.c_str());
-                       }
-                     }
+                     b.sets = vars_overrides(p.block().child("vars"));
                      if (!std::filesystem::is_regular_file(b.scenario_path))
                        p.node("scenario").fail("no such scenario '" + b.scenario_path + "'");
                      // Built (not run) now, so that its errors and the walls and groups it leaves are known before anything runs.
@@ -138,7 +123,8 @@ void register_load(Catalog& c) {
                      walls = builder.final_walls();
                      for (const auto& g : builder.filled_groups()) ctx.groups_filled->push_back(g);
                      b.name = builder.name();
-                     b.config_hash = text_hash(builder.resolved_yaml());
+                     const std::string resolved = builder.resolved_yaml();
+                     b.config_hash = hex64(fnv1a(resolved.data(), resolved.size()));
                      return std::make_unique<LoadSpecimen>(std::string(), walls, p.flag("reset_clock"), b);
                    }
                    const std::string path = relative_to(ctx, p.str("file"));

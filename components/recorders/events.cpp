@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "framework/csv.hpp"
+#include "framework/file_io.hpp"
 #include "framework/registry.hpp"
 
 namespace rockdem {
@@ -71,12 +72,7 @@ class Events final : public Recorder {
       x += 120;
     }
     o << "</svg>\n";
-    const std::string path = dir_ + "/crack_map.svg";
-    {
-      std::ofstream out(path + ".part");
-      out << o.str();
-    }
-    std::filesystem::rename(path + ".part", path);
+    write_whole(dir_ + "/crack_map.svg", o.str());
   }
 
  private:

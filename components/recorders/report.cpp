@@ -12,6 +12,7 @@
 
 #include "components/analysis/macro_properties.hpp"
 #include "framework/csv.hpp"
+#include "framework/file_io.hpp"
 #include "framework/registry.hpp"
 #include "framework/svg_plot.hpp"
 
@@ -122,8 +123,8 @@ class Report final : public Recorder {
       md << "| " << break_mode_name(BreakMode(k)) << " | " << by_mode[k] << " |\n";
     }
     json << "}\n}\n";
-    write(dir_ + "/report.json", json.str());
-    write(dir_ + "/report.md", md.str());
+    write_whole(dir_ + "/report.json", json.str());
+    write_whole(dir_ + "/report.md", md.str());
   }
 
  private:
@@ -211,14 +212,6 @@ class Report final : public Recorder {
     return size_t(std::max_element(curve_.axial_stress.begin(), curve_.axial_stress.end()) - curve_.axial_stress.begin());
   }
 
-  static void write(const std::string& path, const std::string& text) {
-    {
-      std::ofstream out(path + ".part");
-      out << text;
-    }
-    std::filesystem::rename(path + ".part", path);
-  }
-
   // Resuming: the points and the first record's facts, from the part of curve.csv the checkpoint covers.
   void read_back(const std::string& path, uint64_t bytes) {
     std::ifstream in(path);
@@ -273,7 +266,7 @@ class Report final : public Recorder {
       const char* names[4] = {"σcc", "σci", "σcd", "peak"};
       for (int k = 0; k < 4; ++k) curves.marks.push_back({100 * mk->stages[size_t(k)].strain_to, names[k]});
     }
-    write(dir_ + "/report.svg", svg::document({curves}, 720, 420));
+    write_whole(dir_ + "/report.svg", svg::document({curves}, 720, 420));
   }
 
   std::string phase_;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "framework/csv.hpp"
+#include "framework/file_io.hpp"
 #include "framework/registry.hpp"
 #include "framework/svg_plot.hpp"
 
@@ -101,11 +102,7 @@ class Series final : public Recorder {
       l.lines.push_back({c.phase, c.axial, c.lateral});
     }
     std::string path = run_dir_ + "/" + std::filesystem::path(file_).stem().string() + ".svg";
-    {
-      std::ofstream out(path + ".part");
-      out << svg::document({q, v, l});
-    }
-    std::filesystem::rename(path + ".part", path);
+    write_whole(path, svg::document({q, v, l}));
   }
 
   struct Curve {
