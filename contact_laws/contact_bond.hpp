@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "contact_laws/admissibility.hpp"
 #include "contact_laws/stiffness.hpp"
 #include "contact_laws/law.hpp"
 #include "contact_laws/strength_scatter.hpp"
@@ -45,6 +46,13 @@ struct ContactBondLaw {
     out.normal_strength = p.num("normal_strength");
     out.shear_strength = p.num("shear_strength");
     out.scatter = StrengthScatter::parse(p);
+    return out;
+  }
+
+  // A point bond has no width, so only the residual friction is bounded.
+  static std::vector<Violation> admissibility(const Params& p) {
+    std::vector<Violation> out;
+    admissible::check_friction(out, "friction", p.friction);
     return out;
   }
 

@@ -1,34 +1,50 @@
 #pragma once
-// Strength envelopes of the Jiang bond: shear and rolling strength as functions of the normal force. A
-// swappable part (contact_laws/README.md): `log` is our specification of the 2015 paper's normal-force dependence,
-// `mohr_coulomb` and `constant` let a comparison isolate what that dependence does.
+// Strength envelopes of the Jiang bond: the shear strength as a function of the normal force. A swappable part
+// (contact_laws/README.md, section 3.3): `log` is our specification of the 2015 paper's normal-force dependence;
+// `thin` and `teardrop` are the two shapes the rod tests describe (a thin bond strengthening with the normal
+// force; a thick bond strengthening, then weakening towards crushing); `mohr_coulomb` (with its tension
+// cut-off at −R_t) and `constant` let a comparison isolate what the normal-force dependence does.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace rockdem {
 
-enum class EnvelopeKind { log, mohr_coulomb, constant };
+enum class EnvelopeKind { log, thin, teardrop, mohr_coulomb, constant };
 
 struct Envelope {
   EnvelopeKind kind = EnvelopeKind::log;
-  double tan_phi = 0;  // mohr_coulomb: bond friction angle
+  double tan_phi = 0;   // mohr_coulomb: bond friction angle
+  double peak = 0.3;    // teardrop: χ of the peak
+  double exponent = 0;  // teardrop: b = (1 − peak)/peak, set by set_peak
+
+  void set_peak(double chi_peak) {
+    peak = chi_peak;
+    exponent = (1 - chi_peak) / chi_peak;
+  }
 
   // g(χ) = e·χ·ln(1/χ), χ = (F_n + R_t)/(R_c + R_t): zero at F_n = −R_t and at F_n = R_c, peak 1 at χ = 1/e.
   static double log_shape(double chi) {
     if (chi <= 0 || chi >= 1) return 0;
     return std::numbers::e * chi * std::log(1 / chi);
   }
+  // h(χ) = χ·(1 − χ)^b / (χ_p·(1 − χ_p)^b), b = (1 − χ_p)/χ_p: a finite slope at the tensile end, the peak 1 at
+  // χ_p, zero at crushing.
+  double teardrop_shape(double chi) const {
+    if (chi <= 0 || chi >= 1) return 0;
+    return chi * std::pow(1 - chi, exponent) / (peak * std::pow(1 - peak, exponent));
+  }
 
-  // Shear strength for normal force fn (compression positive). rs_max: peak (log), the strength (constant)
-  // or the cohesion force c_b·B·t (mohr_coulomb).
-  double shear(double fn, double rt, double rc, double rs_max) const {
+  // Shear strength for normal force fn (compression positive). rs: the peak (log, teardrop), the strength
+  // at F_n = 0 (thin), the strength (constant) or the cohesion force c_b·B·t (mohr_coulomb).
+  double shear(double fn, double rt, double rc, double rs) const {
+    if (fn <= -rt || fn >= rc) return 0;
     switch (kind) {
-      case EnvelopeKind::log: return rs_max * log_shape((fn + rt) / (rc + rt));
-      case EnvelopeKind::mohr_coulomb:
-        if (fn <= -rt || fn >= rc) return 0;
-        return std::clamp(rs_max + fn * tan_phi, 0.0, rc);
-      default: return (fn <= -rt || fn >= rc) ? 0 : rs_max;
+      case EnvelopeKind::log: return rs * log_shape((fn + rt) / (rc + rt));
+      case EnvelopeKind::thin: return rs * std::sqrt((fn + rt) / rt);
+      case EnvelopeKind::teardrop: return rs * teardrop_shape((fn + rt) / (rc + rt));
+      case EnvelopeKind::mohr_coulomb: return std::clamp(rs + fn * tan_phi, 0.0, rc);
+      default: return rs;
     }
   }
 };

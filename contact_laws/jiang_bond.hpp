@@ -2,14 +2,16 @@
 // `jiang_bond`: the normal-force-dependent bond of Jiang, Chen & Crosta (2015) as contact_laws/README.md specifies it. One
 // set of springs (kn, ks, k_m = kn·B²/12, B = λ·r̄) carries the contact before and after breakage; only the
 // strengths change. Bonded: tension and compression, F_n = kn·(δ − δ₀) from the moment the bond was made
-// (stress-free then), incremental shear force and moment. Strengths R_t = σ_t·B·t, R_c = σ_c·B·t, and
-// R_s(F_n), R_r(F_n) = ρ_r·B·R_s(F_n) from a swappable envelope. After breakage: no tension,
-// |F_s| ≤ μ·F_n, |M| ≤ ζ·F_n·B/6; a broken bond never heals.
+// (stress-free then), incremental shear force and moment. Strengths R_t = σ_t·B·t, R_c = σ_c·B·t, R_s(F_n)
+// from a swappable envelope, and R_r(F_n) = ρ_r·M_p(F_n), a fraction of the strip's fully plastic moment
+// (or, outside the admissible bound, ρ_r·B·R_s(F_n)). After breakage: no tension, |F_s| ≤ μ·F_n,
+// |M| ≤ ζ·F_n·B/6; a broken bond never heals.
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "contact_laws/admissibility.hpp"
 #include "contact_laws/stiffness.hpp"
 #include "contact_laws/envelopes.hpp"
 #include "contact_laws/law.hpp"
@@ -28,6 +30,7 @@ struct JiangBondLaw {
     double width_factor = 1, thickness = 1;
     double sigma_t = 0, sigma_c = 0, tau = 0, rolling_factor = 0;
     Envelope envelope;
+    bool plastic_rolling = true;  // R_r = ρ_r·M_p(F_n); false: ρ_r·B·R_s(F_n)
     bool elliptic = false;
     double friction = 0, rolling_residual = 0;
     StrengthScatter scatter;
@@ -47,9 +50,11 @@ struct JiangBondLaw {
     t.number("tensile_strength", units::stress, "σ_t: R_t = σ_t·B·t").above(0);
     t.number("compressive_strength", units::stress, "σ_c: R_c = σ_c·B·t").above(0);
     t.number("shear_strength", units::stress, "τ: R_s,max = τ·B·t (log: the peak; constant: the strength; mohr_coulomb: the cohesion)").above(0);
-    t.number("rolling_factor", units::none, "ρ_r: R_r = ρ_r·B·R_s").def(0.2).above(0);
-    t.choice("envelope", {"log", "mohr_coulomb", "constant"}, "how R_s and R_r depend on the normal force").def("log");
+    t.number("rolling_factor", units::none, "ρ_r: R_r = ρ_r·M_p(F_n) (plastic, admissible for ρ_r ≤ 1) or ρ_r·B·R_s (shear_proportional)").def(1.0 / 3).above(0);
+    t.choice("rolling_strength", {"plastic", "shear_proportional"}, "R_r as a fraction of the strip's fully plastic moment, or proportional to R_s").def("plastic");
+    t.choice("envelope", {"log", "thin", "teardrop", "mohr_coulomb", "constant"}, "how R_s depends on the normal force").def("log");
     t.number("bond_friction_angle", units::angle, "mohr_coulomb: φ_b of R_s = c_b·B·t + F_n·tan φ_b").def(0.5235987755982988).min(0).below(1.5707963267948966);
+    t.number("envelope_peak", units::none, "teardrop: χ = (F_n + R_t)/(R_c + R_t) where R_s peaks").def(0.3).above(0).below(1);
     t.choice("interaction", {"independent", "elliptic"}, "shear and rolling break separately, or when (F_s/R_s)² + (M/R_r)² ≥ 1").def("independent");
     t.number("friction", units::none, "residual friction μ after breakage (and of unbonded contacts)").def(0.5).min(0);
     t.number("rolling_residual", units::none, "ζ: residual |M| ≤ ζ·F_n·B/6").def(1.0).min(0);
@@ -67,12 +72,67 @@ struct JiangBondLaw {
     out.tau = p.num("shear_strength");
     out.rolling_factor = p.num("rolling_factor");
     const std::string& env = p.str("envelope");
-    out.envelope.kind = env == "log" ? EnvelopeKind::log : (env == "mohr_coulomb" ? EnvelopeKind::mohr_coulomb : EnvelopeKind::constant);
+    out.envelope.kind = env == "log"            ? EnvelopeKind::log
+                        : env == "thin"         ? EnvelopeKind::thin
+                        : env == "teardrop"     ? EnvelopeKind::teardrop
+                        : env == "mohr_coulomb" ? EnvelopeKind::mohr_coulomb
+                                                : EnvelopeKind::constant;
     out.envelope.tan_phi = std::tan(p.num("bond_friction_angle"));
+    out.envelope.set_peak(p.num("envelope_peak"));
+    out.plastic_rolling = p.str("rolling_strength") == "plastic";
     out.elliptic = p.str("interaction") == "elliptic";
     out.friction = p.num("friction");
     out.rolling_residual = p.num("rolling_residual");
     out.scatter = StrengthScatter::parse(p);
+    return out;
+  }
+
+  // R_r(F_n): ρ_r·M_p(F_n) with M_p = (F_n + R_t)·(B − a)/2, a/B = (F_n + R_t)/(R_c + R_t) (README 4), or ρ_r·B·R_s.
+  static double rolling_strength(const Params& p, double fn, double rt, double rc, double rs, double b) {
+    if (!p.plastic_rolling) return p.rolling_factor * b * rs;
+    const double chi = (fn + rt) / (rc + rt);
+    return p.rolling_factor * (fn + rt) * b * (1 - chi) / 2;
+  }
+
+  // Every bound of contact_laws/README.md section 4 this set breaks. The ratios do not depend on B, t or the
+  // scatter factor (which scales every strength of a bond alike), so one check covers every bond.
+  static std::vector<Violation> admissibility(const Params& p) {
+    std::vector<Violation> out;
+    char buf[400];
+    if (p.width_factor > 1) {
+      std::snprintf(buf, sizeof buf, "width_factor %.3g exceeds 1: B = λ·r̄ wider than r̄ can exceed the smaller disc's diameter", p.width_factor);
+      out.push_back({"width_factor", buf});
+    }
+    const admissible::Strip strip{p.sigma_t, p.sigma_c};
+    auto rs = [&](double sn) { return p.envelope.shear(sn, p.sigma_t, p.sigma_c, p.tau); };
+    const auto shear = admissible::worst_ratio(strip, rs, [&](double sn) { return strip.shear_capacity(sn); });
+    if (shear.ratio > 1 + 1e-9) {
+      std::snprintf(buf, sizeof buf,
+                    "R_s exceeds the strip's Coulomb shear capacity (c = √(σ_c·σ_t)/2 = %s, tan φ = %.3g) by %.3g× at F_n/(B·t) = %s",
+                    admissible::mpa(strip.cohesion()).c_str(), strip.tan_friction(), shear.ratio, admissible::mpa(shear.sigma_n).c_str());
+      out.push_back({"shear_strength", buf});
+    }
+    if (p.plastic_rolling) {
+      if (p.rolling_factor > 1) {
+        std::snprintf(buf, sizeof buf, "rolling_factor %.3g exceeds 1: R_r = ρ_r·M_p above the strip's fully plastic moment", p.rolling_factor);
+        out.push_back({"rolling_factor", buf});
+      }
+    } else {
+      auto rr = [&](double sn) { return p.rolling_factor * rs(sn); };  // per B²·t
+      const auto roll = admissible::worst_ratio(strip, rr, [&](double sn) { return strip.plastic_moment(sn); });
+      if (roll.ratio > 1 + 1e-9) {
+        std::snprintf(buf, sizeof buf,
+                      "R_r = ρ_r·B·R_s exceeds the strip's fully plastic moment M_p by %.3g× at F_n/(B·t) = %s "
+                      "(rolling_strength: plastic keeps R_r = ρ_r·M_p inside it)",
+                      roll.ratio, admissible::mpa(roll.sigma_n).c_str());
+        out.push_back({"rolling_factor", buf});
+      }
+    }
+    if (p.rolling_residual > 3) {
+      std::snprintf(buf, sizeof buf, "rolling_residual %.3g exceeds 3: ζ·F_n·B/6 above F_n·B/2, the resultant beyond the strip's edge", p.rolling_residual);
+      out.push_back({"rolling_residual", buf});
+    }
+    admissible::check_friction(out, "friction", p.friction);
     return out;
   }
 
@@ -108,7 +168,7 @@ struct JiangBondLaw {
         mode = BreakMode::compression;
       } else {
         const double rs = p.envelope.shear(fn, rt, rc, p.tau * bt);
-        const double rr = p.rolling_factor * b * rs;
+        const double rr = rolling_strength(p, fn, rt, rc, rs, b);
         if (!p.elliptic) {
           if (std::abs(fs) >= rs) mode = BreakMode::shear;
           else if (std::abs(m) >= rr) mode = BreakMode::rolling;

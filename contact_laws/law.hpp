@@ -64,6 +64,8 @@ concept BondLaw = ContactLaw<L> && L::has_bonds && L::breaks &&
                   requires(typename L::State& s, const typename L::Params& p, Random& rng, double x) {
                     { L::make_bond(s, x, x) };
                     { p.scatter.draw(rng) } -> std::convertible_to<double>;
+                    // The physical bounds of contact_laws/README.md section 4 that this set breaks.
+                    { L::admissibility(p) } -> std::same_as<std::vector<Violation>>;
                   };
 
 }  // namespace rockdem

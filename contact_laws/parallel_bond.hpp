@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "contact_laws/admissibility.hpp"
 #include "contact_laws/stiffness.hpp"
 #include "contact_laws/law.hpp"
 #include "contact_laws/strength_scatter.hpp"
@@ -68,6 +69,20 @@ struct ParallelBondLaw {
     out.pfc5 = p.str("shear_criterion") == "pfc5";
     out.tan_phi = std::tan(p.num("bond_friction_angle"));
     out.scatter = StrengthScatter::parse(p);
+    return out;
+  }
+
+  // Potyondy & Cundall's own definitions: the bond is a piece of cement no wider than the smaller disc
+  // (R̄ = λ̄·min(r_i, r_j), 0 < λ̄ ≤ 1), and the linear contact's friction is a rock surface's.
+  static std::vector<Violation> admissibility(const Params& p) {
+    std::vector<Violation> out;
+    if (p.radius_multiplier > 1) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "radius_multiplier %.3g exceeds 1: the bond wider than the smaller disc (Potyondy & Cundall 2004: 0 < λ̄ ≤ 1)",
+                    p.radius_multiplier);
+      out.push_back({"radius_multiplier", buf});
+    }
+    admissible::check_friction(out, "friction", p.friction);
     return out;
   }
 

@@ -20,7 +20,7 @@ void register_contact_laws(Catalog& c) {
                         if (rolling == "rrlinear") return instantiate<LinearLaw<RRLinearRolling>>(pp, pw, ctx);
                         return instantiate<Linear>(pp, pw, ctx);
                       },
-                      {.has_bonds = Linear::has_bonds}});
+                      {.has_bonds = Linear::has_bonds, .admissibility = {}}});
   add_law<JiangBondLaw>(c);
   add_law<ParallelBondLaw>(c);
   add_law<ContactBondLaw>(c);

@@ -18,9 +18,17 @@ std::unique_ptr<ContactModel> instantiate(const Params& pp, const Params& pw, co
 
 // Every law registers the same way: its table, what the engine must know of it, and a factory that
 // instantiates the contact loop for it.
+// A bond law's table gets `admissible`, and the registry its check: the scenario refuses a set that breaks a
+// physical bound unless the set says `admissible: false`.
 template <RegistrableLaw Law>
 void add_law(Catalog& c) {
-  c.contact_laws.add({Law::name(), Law::summary, Law::table(), instantiate<Law>, {.has_bonds = Law::has_bonds}});
+  ParamTable t = Law::table();
+  ContactLawInfo info{.has_bonds = Law::has_bonds, .admissibility = {}};
+  if constexpr (Law::has_bonds) {
+    t.boolean("admissible", "false: run a set that breaks a physical bound (contact_laws/README.md §4); the report says so").def(true);
+    info.admissibility = [](const Params& p, double thickness) { return Law::admissibility(Law::parse(p, thickness)); };
+  }
+  c.contact_laws.add({Law::name(), Law::summary, std::move(t), instantiate<Law>, std::move(info)});
 }
 
 }  // namespace rockdem

@@ -164,6 +164,13 @@ class ParamTable {
   std::vector<ParamSpec> specs_;
 };
 
+// A physical bound a parameter set breaks (contact_laws/README.md, section 4): the key and the bound with its
+// numbers, for the error that refuses the set and for the report of a set run with `admissible: false`.
+struct Violation {
+  std::string key;
+  std::string bound;
+};
+
 using ParamValue = std::variant<std::monostate, double, int64_t, bool, std::string, std::vector<std::string>>;
 
 // A validated block: values in SI, each with the node it came from (for errors that need two keys).

@@ -308,6 +308,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
     } else {
       const Particles& p = scene.particles;
       size_t made = 0;
+      Random skip(sel.unbonded_seed);
       for (size_t c = 0; c < pairs_.size(); ++c) {
         const uint32_t i = pairs_.first[c], j = pairs_.second[c];
         if (Law::status_of(state_[c]) == bonded) continue;
@@ -320,6 +321,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
           };
           if (!inside(p.pos[i]) || !inside(p.pos[j])) continue;
         }
+        if (sel.unbonded_fraction > 0 && skip.uniform() < sel.unbonded_fraction) continue;
         const double factor = pp_.scatter.draw(rng);  // draws nothing without scatter
         Law::make_bond(state_[c], -gap, factor);
         ++made;

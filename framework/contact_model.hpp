@@ -81,6 +81,10 @@ struct BondEvent {
 // bit mask; 0 = any) and, optionally, both centres inside a rectangle.
 struct BondSelection {
   double gap = 0;
+  // Share of the selected pairs left unbonded, drawn per pair from its own stream (`unbonded_seed`) so the
+  // strength draws of the bonds that are made do not change with it.
+  double unbonded_fraction = 0;
+  uint64_t unbonded_seed = 0;
   uint64_t groups = 0;
   bool region = false;
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
@@ -126,6 +130,10 @@ class ContactModel {
   // Bytes of one particle–particle contact record: its pair and its law state (what the loop streams).
   virtual size_t bytes_per_contact() const = 0;
 
+  // The bounds the particle and group parameter sets break, when the scenario ran them with `admissible: false`.
+  const std::vector<Violation>& inadmissible() const { return inadmissible_; }
+  void set_inadmissible(std::vector<Violation> v) { inadmissible_ = std::move(v); }
+
   // Parameters for the contacts with the named walls only (the law's parameter block, validated).
   virtual void set_wall_params(const std::vector<std::string>& walls, const Params& block, double thickness) = 0;
   // Parameters for particle–particle contacts whose two particles are both in one of the groups of `mask`.
@@ -136,6 +144,7 @@ class ContactModel {
 
  protected:
   std::vector<BondEvent> events_;
+  std::vector<Violation> inadmissible_;
   uint64_t pair_steps_ = 0;
 };
 

@@ -24,6 +24,8 @@ struct NoInfo {};
 // What the engine knows of a contact law without instantiating it.
 struct ContactLawInfo {
   bool has_bonds = false;  // a bond installer may bond with it
+  // The physical bounds a validated parameter block breaks (empty: admissible; unset: the law has none).
+  std::function<std::vector<Violation>(const Params&, double thickness)> admissibility;
 };
 
 // A setting a phase script may change while the controller runs (`run.set(kind, name, value)`): its unit and
@@ -70,6 +72,10 @@ using ContactLawFactory =
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const Params&, const BuildContext&)>;
 using RecorderFactory = std::function<std::unique_ptr<Recorder>(const Params&, const BuildContext&)>;
 using ModifierFactory = std::function<std::unique_ptr<Modifier>(const Params&, const BuildContext&)>;
+
+// The bounds a bond set breaks, with `where` ("contact_law") prefixed to each key. A set that breaks one and
+// does not state `admissible: false` is bad input, naming the first key and its bound.
+std::vector<Violation> check_admissible(const ContactLawInfo& law, const Params& block, double thickness, const std::string& where);
 
 struct Catalog {
   Registry<PackerFactory> packers;

@@ -92,6 +92,9 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
     pw = inheriting(law_node).read(wall_node);
   }
   sim->contacts = law.make(pp, pw, sc.ctx_);
+  // A bond set that breaks a physical bound is refused, unless it says it knows (`admissible: false`); then
+  // the report carries the bounds it breaks. Walls are never bonded, so only particle and group sets count.
+  std::vector<Violation> inadmissible = check_admissible(law.info, pp, sc.ctx_.thickness, "contact_law");
   for (const auto& [names, block] : per_wall) sim->contacts->set_wall_params(names, block, sc.ctx_.thickness);
   if (root.has("group_contact_law")) {
     ConfigNode gl = root.child("group_contact_law");
@@ -99,11 +102,14 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
     t.string_list("groups", "the groups (both particles in one of them)");
     for (size_t k = 0; k < gl.size(); ++k) {
       Params block = t.read(gl.at(k));
+      for (Violation& v : check_admissible(law.info, block, sc.ctx_.thickness, "group_contact_law[" + std::to_string(k) + "]"))
+        inadmissible.push_back(std::move(v));
       uint64_t mask = 0;
       for (const auto& g : block.list("groups")) mask |= sc.ctx_.group_bit(g, block.node("groups"));
       sim->contacts->set_group_params(mask, block, sc.ctx_.thickness);
     }
   }
+  sim->contacts->set_inadmissible(std::move(inadmissible));
   if (root.has("packing_contact_law")) {
     ConfigNode pack_node = root.child("packing_contact_law");
     Params pack_pp = inheriting(law_node).read(pack_node);

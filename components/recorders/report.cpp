@@ -129,7 +129,22 @@ class Report final : public Recorder {
     json[key::particles] = particles_;
     json[key::phase] = phase_;
     md << "# Report: " << test_name << " (phase " << phase_ << ")\n\nlaw `" << law_ << "`, " << particles_
-       << " particles, specimen hash `" << hash_ << "`\n\n| property | value |\n|---|---|\n";
+       << " particles, specimen hash `" << hash_ << "`\n\n";
+    // Whether the parameter set keeps inside the physical bounds of its bonds (contact_laws/README.md §4).
+    const auto& bounds = sim.contacts->inadmissible();
+    json[key::admissible] = bounds.empty();
+    if (bounds.empty()) {
+      md << "The parameter set is physically admissible (contact_laws/README.md §4).\n\n";
+    } else {
+      Json& list = json[key::inadmissible_bounds] = Json::array();
+      md << "**The parameter set is not physically admissible** (run with `admissible: false`):\n\n";
+      for (const auto& v : bounds) {
+        list.push_back(v.key + ": " + v.bound);
+        md << "- `" << v.key << "`: " << v.bound << "\n";
+      }
+      md << "\n";
+    }
+    md << "| property | value |\n|---|---|\n";
     try {
       if (test_ == Test::brazilian) brazilian(json, md, sim);
       else if (test_ == Test::tension) tension(json, md);

@@ -108,6 +108,7 @@ ContactTest ContactTest::build(ConfigNode root) {
   ct.law_ = reg.find(sel.as_string());
   if (!ct.law_) sel.fail("unknown contact law '" + sel.as_string() + "', expected one of: " + reg.names());
   ct.law_params_ = ct.law_->table.read(law_node, {"name"});
+  check_admissible(ct.law_->info, ct.law_params_, ct.ctx_.thickness, "contact_law");
   // Built once here so that parameter errors surface before anything runs.
   ct.law_->make(ct.law_params_, ct.law_params_, ct.ctx_);
 

@@ -1,4 +1,4 @@
-# expect: contact_law.envelope: 'parabolic' is not allowed, expected one of: log, mohr_coulomb, constant
+# expect: contact_law.envelope: 'parabolic' is not allowed, expected one of: log, thin, teardrop, mohr_coulomb, constant
 name: bad
 seed: 1
 material:

@@ -4,7 +4,7 @@ seed: 1
 thickness: 1 m
 material: {density: 2650 kg/m^3}
 contact_law: {name: jiang_bond, modulus: 60 GPa, stiffness_ratio: 2.5, tensile_strength: 20 MPa, compressive_strength: 400 MPa,
-              shear_strength: 60 MPa, rolling_factor: 0.1, strength_scatter: normal, scatter_cv: 0.2}
+              shear_strength: 30 MPa, rolling_factor: 0.33, strength_scatter: normal, scatter_cv: 0.2}
 specimen: {packer: hex_lattice, columns: 20, rows: 30, radius: 0.5 mm}
 recorders:
   - {kind: report, phase: load, every: 20}

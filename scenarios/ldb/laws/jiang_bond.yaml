@@ -7,6 +7,10 @@
 # strength (early lateral damage; see the README), φ (7° short). The UCS moves ±14 % with the seed.
 description: jiang_bond (log envelope) calibrated to Lac du Bonnet granite
 contact_law:
+  # Outside the physical bounds of its bonds (contact_laws/README.md §4): kept to reproduce the earlier
+  # calibration, which bought its UCS with a moment strength no cement strip of these strengths can carry.
+  admissible: false
+  rolling_strength: shear_proportional   # R_r = ρ_r·B·R_s, the earlier form
   name: jiang_bond
   modulus: 135 GPa              # kn = t·E
   stiffness_ratio: 1.2          # kn / ks

@@ -6,6 +6,10 @@
 # 193–219 MPa and E 42–67 GPa: E is measured where the damage has begun, so it scatters.
 description: jiang_bond (Mohr–Coulomb envelope) calibrated to Lac du Bonnet granite
 contact_law:
+  # Outside the physical bounds of its bonds (contact_laws/README.md §4): kept to reproduce the earlier
+  # calibration, which bought its UCS with a moment strength no cement strip of these strengths can carry.
+  admissible: false
+  rolling_strength: shear_proportional   # R_r = ρ_r·B·R_s, the earlier form
   name: jiang_bond
   modulus: 165 GPa
   stiffness_ratio: 2.0
