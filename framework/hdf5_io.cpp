@@ -193,7 +193,8 @@ ContactStateBlock read_contacts(const H5File& f, const std::string& g) {
 
 }  // namespace
 
-void save_state(const std::string& path, const Simulation& sim, const std::map<std::string, double>& progress) {
+void save_state(const std::string& path, const Simulation& sim, const std::map<std::string, double>& progress,
+                const ProgressArrays& arrays) {
   const std::string tmp = path + ".part";
   try {
     {
@@ -278,6 +279,12 @@ void save_state(const std::string& path, const Simulation& sim, const std::map<s
           keys += (keys.empty() ? "" : "\n") + k;
         }
         f.attr("progress", "keys", keys);
+        std::string names;
+        for (const auto& [k, v] : arrays) {
+          f.write("progress/" + k, v.data(), v.size());
+          names += (names.empty() ? "" : "\n") + k;
+        }
+        f.attr("progress", "arrays", names);
       }
       write_contacts(f, "contacts", sim.contacts->save(false));
       write_contacts(f, "wall_contacts", sim.contacts->save(true));
@@ -398,6 +405,18 @@ std::map<std::string, double> read_progress(const std::string& path) {
     std::map<std::string, double> out;
     if (!f.exists("progress")) return out;
     for (const auto& k : split(f.attr_string("progress", "keys"))) out[k] = f.attr_double("progress", k);
+    return out;
+  } catch (const H5Error& e) {
+    throw ConfigError(path + ": not a readable rockdem checkpoint: " + e.what());
+  }
+}
+
+ProgressArrays read_progress_arrays(const std::string& path) {
+  try {
+    H5File f(path, false);
+    ProgressArrays out;
+    if (!f.exists("progress")) return out;
+    for (const auto& k : split(f.attr_string("progress", "arrays"))) out[k] = f.read<double>("progress/" + k);
     return out;
   } catch (const H5Error& e) {
     throw ConfigError(path + ": not a readable rockdem checkpoint: " + e.what());

@@ -4,6 +4,7 @@
 // doubles they are in memory, so a load reproduces the state bit for bit.
 #include <map>
 #include <string>
+#include <vector>
 
 #include "framework/simulation.hpp"
 
@@ -11,8 +12,12 @@ namespace rockdem {
 
 // Writes under a temporary name and renames when complete. `progress` (a checkpoint's place in the run) is
 // stored as attributes of a group "progress".
-void save_state(const std::string& path, const Simulation& sim, const std::map<std::string, double>& progress = {});
+// `arrays` (longer lists: a phase's interior reference) are datasets progress/NAME.
+using ProgressArrays = std::map<std::string, std::vector<double>>;
+void save_state(const std::string& path, const Simulation& sim, const std::map<std::string, double>& progress = {},
+                const ProgressArrays& arrays = {});
 std::map<std::string, double> read_progress(const std::string& path);
+ProgressArrays read_progress_arrays(const std::string& path);
 
 // Loads particles, walls, clock and (when the law matches the simulation's) the contact state. Throws
 // ConfigError naming the file for a missing or malformed file.

@@ -125,9 +125,67 @@ Extent extent_from(const Scene& s, const StrainReference& ref) {
 
 }  // namespace
 
+std::vector<uint32_t> interior_discs(const Particles& p, const Vec2& lo, const Vec2& hi) {
+  std::vector<uint32_t> out;
+  if (p.size() == 0) return out;
+  double sum_d = 0;
+  for (size_t i = 0; i < p.size(); ++i) sum_d += 2 * p.radius[i];
+  const double d = sum_d / double(p.size());
+  const Vec2 size = hi - lo;
+  const Vec2 margin(std::max(interior_margin_fraction * size.x(), interior_margin_diameters * d),
+                    std::max(interior_margin_fraction * size.y(), interior_margin_diameters * d));
+  for (uint32_t i = 0; i < p.size(); ++i) {
+    const Vec2& x = p.pos[i];
+    if (x.x() > lo.x() + margin.x() && x.x() < hi.x() - margin.x() && x.y() > lo.y() + margin.y() && x.y() < hi.y() - margin.y())
+      out.push_back(i);
+  }
+  return out;
+}
+
+AffineFit fit_affine(const std::vector<Vec2>& X, const std::vector<Vec2>& x) {
+  AffineFit f;
+  const size_t n = std::min(X.size(), x.size());
+  if (n < 3) return f;
+  // Centred sums, in index order (deterministic): G = (Σ u′X′ᵀ)(Σ X′X′ᵀ)⁻¹, c = ū − G·X̄.
+  Vec2 mX = Vec2::Zero(), mu = Vec2::Zero();
+  for (size_t k = 0; k < n; ++k) mX += X[k], mu += x[k] - X[k];
+  mX /= double(n), mu /= double(n);
+  double sxx = 0, sxy = 0, syy = 0, uxX = 0, uxY = 0, uyX = 0, uyY = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const Vec2 d = X[k] - mX, u = x[k] - X[k] - mu;
+    sxx += d.x() * d.x(), sxy += d.x() * d.y(), syy += d.y() * d.y();
+    uxX += u.x() * d.x(), uxY += u.x() * d.y(), uyX += u.y() * d.x(), uyY += u.y() * d.y();
+  }
+  const double det = sxx * syy - sxy * sxy;
+  if (!(det > 1e-12 * (sxx + syy) * (sxx + syy))) return f;  // the points lie (nearly) in a line
+  const double ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
+  f.gxx = uxX * ixx + uxY * ixy, f.gxy = uxX * ixy + uxY * iyy;
+  f.gyx = uyX * ixx + uyY * ixy, f.gyy = uyX * ixy + uyY * iyy;
+  f.cx = mu.x() - (f.gxx * mX.x() + f.gxy * mX.y());
+  f.cy = mu.y() - (f.gyx * mX.x() + f.gyy * mX.y());
+  f.valid = true;
+  return f;
+}
+
+void measure_interior(const Scene& s, const StrainReference& ref, Measures& m) {
+  if (ref.interior.size() < interior_min_discs || ref.interior.size() != ref.interior_pos.size()) return;
+  std::vector<Vec2> now(ref.interior.size());
+  for (size_t k = 0; k < ref.interior.size(); ++k) now[k] = s.particles.pos[ref.interior[k]];
+  const AffineFit f = fit_affine(ref.interior_pos, now);
+  if (!f.valid) return;
+  // Axial is y (the platens'), lateral x; compression positive.
+  m.interior_axial_strain = -f.gyy;
+  m.interior_lateral_strain = -f.gxx;
+  m.interior_shear_strain = -0.5 * (f.gxy + f.gyx);
+  m.interior_count = ref.interior.size();
+}
+
 StrainReference StrainReference::of(const Scene& s) {
   StrainReference r;
   if (s.particles.size() == 0) return r;
+  const Bounds b = specimen_bounds(s);
+  r.interior = interior_discs(s.particles, b.lo, b.hi);
+  for (uint32_t i : r.interior) r.interior_pos.push_back(s.particles.pos[i]);
   if (!s.box.has_sides()) boundary_discs(s.particles, 0, r.left, r.right);
   if (!s.box.has_platens()) boundary_discs(s.particles, 1, r.bottom, r.top);
   const Extent e = extent_from(s, r);

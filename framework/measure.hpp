@@ -1,6 +1,7 @@
 #pragma once
 // What a run measures at a record or check step: boundary strains and stresses, the average stress tensor
 // from contacts, coordination, energies and the unbalanced-force ratio.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -17,8 +18,30 @@ struct StrainReference {
   double width = 0, height = 0;
   bool valid = false;
   std::vector<uint32_t> left, right, bottom, top;  // the followed discs, pairwise (left[k] with right[k])
+  // The interior discs (centres more than interior_margin inside the specimen's rectangle at the reference)
+  // and their centres then: the interior strain is the affine fit of their displacements since.
+  std::vector<uint32_t> interior;
+  std::vector<Vec2> interior_pos;
   static StrainReference of(const Scene& s);
 };
+
+// The margin of the interior: on each side, the larger of 15 % of the specimen's extent that way (width for
+// the sides, height for the platens) and 3 mean disc diameters.
+inline constexpr double interior_margin_fraction = 0.15, interior_margin_diameters = 3;
+inline constexpr size_t interior_min_discs = 10;  // fewer: the interior strain is not measured
+
+// The discs whose centres lie inside `lo + margin … hi − margin`, margins as above.
+std::vector<uint32_t> interior_discs(const Particles& p, const Vec2& lo, const Vec2& hi);
+
+// Least-squares affine displacement field u = G·X + c through displacements u_k = x_k − X_k: G is the
+// displacement gradient, its symmetric part the small strain (extension positive). Needs three points not in
+// a line; `valid` is false otherwise.
+struct AffineFit {
+  double gxx = 0, gxy = 0, gyx = 0, gyy = 0;  // G (∂u_x/∂X, ∂u_x/∂Y, ∂u_y/∂X, ∂u_y/∂Y)
+  double cx = 0, cy = 0;
+  bool valid = false;
+};
+AffineFit fit_affine(const std::vector<Vec2>& reference, const std::vector<Vec2>& current);
 
 struct Measures {
   bool box = false;
@@ -37,6 +60,10 @@ struct Measures {
   size_t bonds_intact = 0, bonds_broken = 0;
   double released_energy = 0;  // strain energy set free by bond breaks so far (J)
   double max_overlap_ratio = 0;  // largest contact overlap over the smaller radius
+  // From the affine fit to the interior discs (compression positive; NaN where not measured: only at record
+  // steps, with a reference of at least interior_min_discs interior discs).
+  double interior_axial_strain = std::nan(""), interior_lateral_strain = std::nan(""), interior_shear_strain = std::nan("");
+  size_t interior_count = 0;
 };
 
 // Width and height of the specimen: between the walls where there are walls (side walls, platens),
@@ -62,6 +89,8 @@ double wall_stress(const Scene& s, int wall, const Extent& e);
 double wall_stress(const Scene& s, int wall);
 
 Measures measure(const Simulation& sim, const StrainReference& ref);
+// Adds the interior strain to `m` (a pass over the interior discs): phases call it at record steps only.
+void measure_interior(const Scene& s, const StrainReference& ref, Measures& m);
 // The same, completed by the controllers that act as boundaries without walls (grips, membranes).
 Measures measure(const Simulation& sim, const StrainReference& ref, const std::vector<Controller*>& controllers);
 

@@ -329,6 +329,13 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
                                                                      {"ref_top:", &resume_at.ref.top}};
       for (auto& [prefix, list] : followed)
         for (size_t i = 0; saved.count(prefix + std::to_string(i)); ++i) list->push_back(uint32_t(saved.at(prefix + std::to_string(i))));
+      // The interior reference: indices and the centres then (x, y interleaved).
+      const ProgressArrays arrays = read_progress_arrays(checkpoint);
+      if (arrays.count("interior") && arrays.count("interior_pos")) {
+        for (double i : arrays.at("interior")) resume_at.ref.interior.push_back(uint32_t(i));
+        const std::vector<double>& xy = arrays.at("interior_pos");
+        for (size_t k = 0; k + 1 < xy.size(); k += 2) resume_at.ref.interior_pos.push_back(Vec2(xy[k], xy[k + 1]));
+      }
       // "controller:C:I" attributes, in order (std::map sorts "10" before "2": place them by index).
       for (const auto& [k, v] : saved)
         if (k.starts_with("controller:")) {
@@ -383,7 +390,10 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
           progress_attrs["controller:" + std::to_string(c) + ":" + std::to_string(i)] = pr.controller_state[c][i];
       for (auto& r : recorders_)
         if (!r->stream_name().empty()) progress_attrs["bytes:" + r->stream_name()] = double(r->stream_bytes());
-      save_state(checkpoint, sim, progress_attrs);
+      ProgressArrays arrays{{"interior", {}}, {"interior_pos", {}}};
+      for (uint32_t i : pr.ref.interior) arrays["interior"].push_back(double(i));
+      for (const Vec2& x : pr.ref.interior_pos) arrays["interior_pos"].push_back(x.x()), arrays["interior_pos"].push_back(x.y());
+      save_state(checkpoint, sim, progress_attrs, arrays);
     };
     const uint64_t step0 = sim.scene.step, pairs0 = sim.contacts->pair_steps();
     auto t0 = std::chrono::steady_clock::now();

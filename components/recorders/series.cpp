@@ -1,4 +1,5 @@
-// `series`: one row of boundary and contact measurements every N steps, to series.csv.
+// `series`: one row of boundary and contact measurements every N steps, to series.csv (the interior strain last).
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -30,6 +31,8 @@ class Series final : public Recorder {
                "coordination[-]", "kinetic_energy[J]", "strain_energy[J]", "unbalanced_ratio[-]", "bonds_intact[-]",
                "bonds_broken[-]", "released_energy[J]"};
     header.insert(header.end(), user_columns_.begin(), user_columns_.end());
+    // After every earlier column (the user's too), so that no column moves.
+    header.insert(header.end(), {"interior_axial_strain[-]", "interior_lateral_strain[-]"});
     if (auto it = ctx.resume_bytes.find(file_); it != ctx.resume_bytes.end()) {
       csv_.reopen(ctx.run_dir + "/" + file_, it->second);
       reload_curves(ctx.run_dir + "/" + file_ + ".part", it->second);
@@ -51,6 +54,11 @@ class Series final : public Recorder {
     for (const auto& c : user_columns_) {
       o << ',';
       if (auto it = sim.user_values.find(c); it != sim.user_values.end()) o << it->second;
+    }
+    // The interior strain (affine fit to the discs away from the boundaries); empty where not measured.
+    for (double v : {m.interior_axial_strain, m.interior_lateral_strain}) {
+      o << ',';
+      if (std::isfinite(v)) o << v;
     }
     o << '\n';
     if (plot_ && m.box) {
