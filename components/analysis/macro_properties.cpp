@@ -14,7 +14,9 @@ size_t peak_index(const Curve& c) {
   return size_t(std::max_element(c.axial_stress.begin(), c.axial_stress.end()) - c.axial_stress.begin());
 }
 
-double slope(const std::vector<double>& x, const std::vector<double>& y) {
+}  // namespace
+
+double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y) {
   const double n = double(x.size());
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (size_t k = 0; k < x.size(); ++k) sx += x[k], sy += y[k], sxx += x[k] * x[k], sxy += x[k] * y[k];
@@ -23,6 +25,8 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
   return (n * sxy - sx * sy) / d;
 }
 
+namespace {
+double slope(const std::vector<double>& x, const std::vector<double>& y) { return least_squares_slope(x, y); }
 }  // namespace
 
 Elastic elastic_properties(const Curve& c, double lo, double hi) {

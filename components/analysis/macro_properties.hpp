@@ -12,7 +12,12 @@ namespace rockdem::analysis {
 struct Curve {
   std::vector<double> axial_strain, lateral_strain, axial_stress;  // compression positive (lateral: expansion < 0)
   std::vector<double> cracks;                                      // cumulative bond breaks (may be empty)
+  // The interior strain (affine fit to the discs away from the boundaries; may be empty), compression positive.
+  std::vector<double> interior_axial_strain, interior_lateral_strain;
 };
+
+// The least-squares slope dy/dx (throws with fewer than two distinct x).
+double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y);
 
 struct Elastic {
   double young_modulus = 0, poisson_ratio = 0;
