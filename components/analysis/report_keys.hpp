@@ -30,6 +30,21 @@ inline constexpr const char* sigma_ci_strain = "sigma_ci_strain";
 inline constexpr const char* sigma_ci_bond_breakage = "sigma_ci_bond_breakage";
 inline constexpr const char* sigma_cd = "sigma_cd";
 inline constexpr const char* stages = "stages";
+// Interior strain (affine fit to the discs away from the boundaries), the same window as E and ν.
+inline constexpr const char* young_modulus_interior = "young_modulus_interior";
+inline constexpr const char* poisson_ratio_interior = "poisson_ratio_interior";
+inline constexpr const char* interior_discs = "interior_discs";
+// ISRM moduli (pre-peak): at 50 % of the peak, and the initial tangent (5–20 % of the peak).
+inline constexpr const char* tangent_modulus_at_half_peak = "tangent_modulus_at_half_peak";
+inline constexpr const char* secant_modulus_at_half_peak = "secant_modulus_at_half_peak";
+inline constexpr const char* poisson_ratio_tangent_at_half_peak = "poisson_ratio_tangent_at_half_peak";
+inline constexpr const char* initial_tangent_modulus = "initial_tangent_modulus";
+inline constexpr const char* axial_strain_at_peak = "axial_strain_at_peak";
+inline constexpr const char* lateral_strain_at_peak = "lateral_strain_at_peak";
+inline constexpr const char* broken_bond_fraction_at_half_peak = "broken_bond_fraction_at_half_peak";
+inline constexpr const char* bonds_at_start = "bonds_at_start";
+inline constexpr const char* flags = "flags";  // array of strings: "second_peak", "zero_width_stage"
+inline constexpr const char* second_peak_dip_stress = "second_peak_dip_stress";  // where the tangent first dipped
 
 // Tension and Brazilian.
 inline constexpr const char* tensile_strength = "tensile_strength";

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "components/analysis/macro_properties.hpp"
+#include "components/analysis/moduli.hpp"
 #include "components/analysis/report_keys.hpp"
 #include "framework/csv.hpp"
 #include "framework/file_io.hpp"
@@ -58,6 +59,8 @@ class Report final : public Recorder {
       hash_ = sim.specimen_hash;
       confining_ = m.lateral_stress;
       first_event_ = sim.events.size();
+      bonds_at_start_ = m.bonds_intact;
+      interior_count_ = m.interior_count;
       particles_ = s.particles.size();
       thickness_ = s.thickness;
       // The disc's diameter across the loading direction (its full extent, not the sliced mean width).
@@ -86,15 +89,19 @@ class Report final : public Recorder {
         meta << "# law=" << law_ << " specimen_hash=" << hash_ << " confining=" << confining_ << " first_event=" << first_event_
              << " particles=" << particles_ << " diameter=" << diameter_ << " thickness=" << thickness_
              << " centre_x=" << centre_x_ << " centre_y=" << centre_y_ << " mean_diameter=" << mean_diameter_
-             << " grain_density=" << grain_density_;
+             << " grain_density=" << grain_density_ << " bonds_at_start=" << bonds_at_start_
+             << " interior_discs=" << interior_count_;
         csv_.open(dir_ + "/curve.csv", {meta.str() + "\naxial_strain", "lateral_strain", "stress", "bond_breaks", "platen_ratio",
-                                        "platen_force", "time", "kinetic_to_strain_energy"});
+                                        "platen_force", "time", "kinetic_to_strain_energy",
+                                        "interior_axial_strain", "interior_lateral_strain"});
       }
     }
     // Tension is analysed as a compression curve of the opposite sign: E, ν and the peak come out alike.
     const double sign = test_ == Test::tension ? -1 : 1;
     curve_.axial_strain.push_back(sign * m.axial_strain);
     curve_.lateral_strain.push_back(sign * m.lateral_strain);
+    curve_.interior_axial_strain.push_back(sign * m.interior_axial_strain);
+    curve_.interior_lateral_strain.push_back(sign * m.interior_lateral_strain);
     double load = 0;  // Brazilian: the mean platen force P, and the curve is σ_t = 2P/(πDt) as it grows
     if (test_ == Test::brazilian && s.box.has_platens())
       load = 0.5 * (std::abs(s.walls[s.box.top].force.dot(s.walls[s.box.top].inward)) +
@@ -111,7 +118,8 @@ class Report final : public Recorder {
       csv_.row().precision(17);
       csv_.row() << curve_.axial_strain.back() << "," << curve_.lateral_strain.back() << "," << curve_.axial_stress.back() << ","
                  << curve_.cracks.back() << "," << platen_ratio_.back() << "," << platen_force_.back() << "," << time_.back() << ","
-                 << energy_ratio_.back() << "\n";
+                 << energy_ratio_.back() << "," << curve_.interior_axial_strain.back() << ","
+                 << curve_.interior_lateral_strain.back() << "\n";
     }
   }
 
@@ -185,8 +193,68 @@ class Report final : public Recorder {
     for (const auto& s : mk.stages)
       md << "| " << s.name << " | " << s.stress_from / 1e6 << " – " << s.stress_to / 1e6 << " | " << s.strain_from << " – "
          << s.strain_to << " |\n";
+    measurements(json, md, mk);
     md << "\n![stress–strain curves and bond breaks](report.svg)\n";
     write_picture(&mk, "axial stress [MPa]");
+  }
+
+  // What a reviewer checks beside E and ν: E and ν from the interior strain, the ISRM moduli, the strains and the
+  // damage at the points they are read at, and the flags of a curve not to be taken at face value.
+  void measurements(Json& json, std::ostringstream& md, const analysis::Marked& mk) const {
+    const analysis::Moduli mod = analysis::isrm_moduli(curve_);
+    const std::vector<std::string> flags = analysis::curve_flags(curve_, mk, mod);
+    auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(); };
+    auto shown = [](double v, double scale, const char* unit) {
+      return std::isfinite(v) ? std::to_string(v / scale) + unit : std::string("–");
+    };
+    double e_in = std::nan(""), nu_in = std::nan("");
+    std::string interior_note = "not measured (fewer than " + std::to_string(interior_min_discs) + " interior discs)";
+    try {
+      const analysis::Elastic ei = analysis::interior_elastic(curve_, lo_, hi_);
+      e_in = ei.young_modulus, nu_in = ei.poisson_ratio;
+      interior_note = std::to_string(interior_count_) + " discs";
+    } catch (const std::invalid_argument& ex) {
+      if (interior_count_ >= interior_min_discs) interior_note = ex.what();
+    }
+    const double broken_fraction = bonds_at_start_ > 0 ? mod.breaks_at_half / double(bonds_at_start_) : std::nan("");
+    json[key::young_modulus_interior] = number(e_in);
+    json[key::poisson_ratio_interior] = number(nu_in);
+    json[key::interior_discs] = interior_count_;
+    json[key::tangent_modulus_at_half_peak] = number(mod.tangent_half);
+    json[key::secant_modulus_at_half_peak] = number(mod.secant_half);
+    json[key::poisson_ratio_tangent_at_half_peak] = number(mod.poisson_tangent_half);
+    json[key::initial_tangent_modulus] = number(mod.initial_tangent);
+    json[key::axial_strain_at_peak] = mod.axial_strain_at_peak;
+    json[key::lateral_strain_at_peak] = mod.lateral_strain_at_peak;
+    json[key::bonds_at_start] = bonds_at_start_;
+    json[key::broken_bond_fraction_at_half_peak] = number(broken_fraction);
+    Json& fl = json[key::flags] = Json::array();
+    std::string listed;
+    for (const auto& f : flags) fl.push_back(f), listed += (listed.empty() ? "" : ", ") + f;
+    const long dip = analysis::second_peak_dip(curve_, mod);
+    json[key::second_peak_dip_stress] = dip >= 0 ? Json(curve_.axial_stress[size_t(dip)]) : Json();
+    if (dip >= 0) listed += " (the tangent first dips at " + std::to_string(curve_.axial_stress[size_t(dip)] / 1e6) + " MPa)";
+    for (const auto& st : mk.stages)
+      if (st.strain_to == st.strain_from) listed += "; zero width: " + st.name;
+    auto row = [&md](const std::string& label, const std::string& value) { md << "| " << label << " | " << value << " |\n"; };
+    std::ostringstream at_peak;
+    at_peak << mod.axial_strain_at_peak << " / " << mod.lateral_strain_at_peak;
+    md << "\n| measurement | value |\n|---|---|\n";
+    row("E, interior strain", shown(e_in, 1e9, " GPa"));
+    row("ν, interior strain", shown(nu_in, 1, ""));
+    row("interior discs", interior_note);
+    row("initial tangent modulus (5–20 % of the peak)", shown(mod.initial_tangent, 1e9, " GPa"));
+    row("tangent modulus at 50 % of the peak", shown(mod.tangent_half, 1e9, " GPa"));
+    row("secant modulus at 50 % of the peak", shown(mod.secant_half, 1e9, " GPa"));
+    row("tangent ν at 50 % of the peak", shown(mod.poisson_tangent_half, 1, ""));
+    row("axial / lateral strain at the peak", at_peak.str());
+    row("bonds broken by 50 % of the peak / bonds at the start", shown(broken_fraction, 1, ""));
+    row("flags", listed.empty() ? "none" : listed);
+    md << "\nInterior strain: the least-squares affine displacement field of the discs whose centres lay, at the start of "
+          "the phase, more than max(15 %, 3 mean diameters) inside the specimen's rectangle; E and ν from it over the window "
+          "of E and ν. Tangent at 50 %: the contiguous pre-peak points with σ within 40–60 % of the peak around the first "
+          "point at 50 %; secant: 0.5 σ_p over the axial strain there. second_peak: the tangent, smoothed over ±2.5 % of "
+          "the peak strain, falls below 30 % of the initial tangent before the peak and recovers to 50 % of it.\n";
   }
 
   void tension(Json& json, std::ostringstream& md) const {
@@ -280,18 +348,20 @@ class Report final : public Recorder {
       else if (k == "centre_y") centre_y_ = std::stod(v);
       else if (k == "mean_diameter") mean_diameter_ = std::stod(v);
       else if (k == "grain_density") grain_density_ = std::stod(v);
+      else if (k == "bonds_at_start") bonds_at_start_ = std::stoul(v);
+      else if (k == "interior_discs") interior_count_ = std::stoul(v);
     }
     std::getline(lines, line);  // column names
     while (std::getline(lines, line)) {
       std::istringstream row(line);
-      double v[8];
-      char comma;
-      if (!(row >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3] >> comma >> v[4] >> comma >> v[5] >> comma >> v[6] >>
-            comma >> v[7]))
-        break;
+      double v[10];
+      size_t n = 0;
+      for (std::string cell; n < 10 && std::getline(row, cell, ',');) v[n++] = std::strtod(cell.c_str(), nullptr);  // "nan" too
+      if (n < 10) break;
       curve_.axial_strain.push_back(v[0]), curve_.lateral_strain.push_back(v[1]), curve_.axial_stress.push_back(v[2]);
       curve_.cracks.push_back(v[3]), platen_ratio_.push_back(v[4]), platen_force_.push_back(v[5]);
       time_.push_back(v[6]), energy_ratio_.push_back(v[7]);
+      curve_.interior_axial_strain.push_back(v[8]), curve_.interior_lateral_strain.push_back(v[9]);
     }
     started_ = !curve_.axial_stress.empty();
   }
@@ -324,7 +394,7 @@ class Report final : public Recorder {
   std::string dir_, law_, hash_;
   uint64_t every_;
   double lo_, hi_, confining_ = 0, diameter_ = 0, thickness_ = 1, centre_x_ = 0, centre_y_ = 0;
-  size_t first_event_ = 0, particles_ = 0;
+  size_t first_event_ = 0, particles_ = 0, bonds_at_start_ = 0, interior_count_ = 0;
   analysis::Curve curve_;
   std::vector<double> platen_ratio_, platen_force_, time_, energy_ratio_;
   double mean_diameter_ = 0, grain_density_ = 0;

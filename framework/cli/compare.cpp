@@ -102,9 +102,9 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
   std::ostringstream md;
   md << "# Comparison of laws on " << (suite ? "the suite " : "") << "`" << path << "`\n\n" << table(laws, props, targets);
   md << "\n| test |";
-  for (const auto& l : laws) md << " " << l << ": specimen hash | " << l << ": wall time [s] |";
+  for (const auto& l : laws) md << " " << l << ": specimen hash | " << l << ": wall time [s] | " << l << ": flags |";
   md << " identical specimen |\n|---|";
-  for (size_t k = 0; k < laws.size(); ++k) md << "---|---|";
+  for (size_t k = 0; k < laws.size(); ++k) md << "---|---|---|";
   md << "---|\n";
   bool all_identical = true;
   for (size_t t = 0; t < per_law[0].size(); ++t) {
@@ -116,7 +116,7 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
       const std::string hash = json_string(r.report, key::specimen_hash);
       if (k == 0) first = hash;
       same = same && !hash.empty() && hash == first;
-      md << " `" << hash << "` | " << fmt(r.seconds, 3) << (r.error.empty() ? "" : " (failed: " + r.error + ")") << " |";
+      md << " `" << hash << "` | " << fmt(r.seconds, 3) << (r.error.empty() ? "" : " (failed: " + r.error + ")") << " | " << flags_text(r.report) << " |";
     }
     all_identical = all_identical && same;
     md << " " << (same ? "yes" : "NO") << " |\n";

@@ -113,6 +113,9 @@ Properties properties_of(const std::vector<TestResult>& results, std::vector<std
         p["ucs"] = json_number(rep, key::ucs);
         p["young_modulus"] = json_number(rep, key::young_modulus);
         p["poisson_ratio"] = json_number(rep, key::poisson_ratio);
+        for (const char* k : {key::young_modulus_interior, key::poisson_ratio_interior, key::tangent_modulus_at_half_peak,
+                              key::secant_modulus_at_half_peak, key::initial_tangent_modulus, key::broken_bond_fraction_at_half_peak})
+          if (std::isfinite(json_number(rep, k))) p[k] = json_number(rep, k);
         p["crack_initiation_ratio"] = json_number(rep, key::sigma_ci) / p["ucs"];
         p["crack_initiation_ratio_bond_breakage"] = json_number(rep, key::sigma_ci_bond_breakage) / p["ucs"];
         p["crack_damage_ratio"] = json_number(rep, key::sigma_cd) / p["ucs"];
@@ -330,7 +333,7 @@ std::string run_suite(const std::string& path, const SuiteOptions& in) {
   md << table({spec.law}, {props}, targets);
   md << "\nσ_c / σ_t is UCS over the Brazilian strength (as the lab ratio is); φ and c are fitted to the peaks of the "
         "compression tests (σ1 = a + b·σ3, sin φ = (b − 1)/(b + 1)).\n\n| test | law | specimen hash | particles | "
-        "wall time [s] | result |\n|---|---|---|---|---|---|\n";
+        "wall time [s] | result | flags |\n|---|---|---|---|---|---|---|\n";
   Json json;
   json["suite"] = spec.name;
   json["law"] = spec.law;
@@ -344,8 +347,9 @@ std::string run_suite(const std::string& path, const SuiteOptions& in) {
     const double n = json_number(r.report, key::particles);
     const std::string particles = std::isfinite(n) ? std::to_string(long(n)) : "";
     md << "| [" << r.name << "](" << r.name << "/report.md) | " << spec.law << " | `" << hash << "` | " << particles << " | "
-       << fmt(r.seconds, 3) << " | " << (r.error.empty() ? "ok" : "failed: " + r.error) << " |\n";
-    tests.push_back({{"name", r.name}, {"folder", r.name}, {"wall_seconds", r.seconds}, {"specimen_hash", hash}, {"ok", r.error.empty()}});
+       << fmt(r.seconds, 3) << " | " << (r.error.empty() ? "ok" : "failed: " + r.error) << " | " << flags_text(r.report) << " |\n";
+    tests.push_back({{"name", r.name}, {"folder", r.name}, {"wall_seconds", r.seconds}, {"specimen_hash", hash}, {"ok", r.error.empty()},
+                     {"flags", r.report.is_object() && r.report.contains(key::flags) ? r.report[key::flags] : Json::array()}});
     failed = failed || !r.error.empty();
   }
   md << "\nWhole suite: " << fmt(total, 3) << " s.\n\n![curves and envelope](suite.svg)\n";

@@ -48,6 +48,8 @@ std::string table(const std::vector<std::string>& columns, const std::vector<Pro
 Json json_of(const Properties& p);
 YAML::Node load_targets(const std::string& file);
 std::string fmt(double v, int digits = 4);
+// A test report's flags (report.json "flags"), comma-separated; "–" when it has none.
+std::string flags_text(const Json& report);
 
 // A test's analysed curve (curve.csv): strain in %, stress in MPa.
 struct CurvePoints {

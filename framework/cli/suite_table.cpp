@@ -18,6 +18,12 @@ struct Shown {
 const Shown shown[] = {
     {"young_modulus", "E", 1e9, "GPa"},
     {"poisson_ratio", "ν", 1, ""},
+    {"young_modulus_interior", "E, interior strain", 1e9, "GPa"},
+    {"poisson_ratio_interior", "ν, interior strain", 1, ""},
+    {"initial_tangent_modulus", "initial tangent modulus (5–20 % of UCS)", 1e9, "GPa"},
+    {"tangent_modulus_at_half_peak", "tangent modulus at 50 % of UCS", 1e9, "GPa"},
+    {"secant_modulus_at_half_peak", "secant modulus at 50 % of UCS", 1e9, "GPa"},
+    {"broken_bond_fraction_at_half_peak", "bonds broken by 50 % of UCS", 1, ""},
     {"ucs", "UCS", 1e6, "MPa"},
     {"crack_initiation_ratio", "σ_ci / UCS", 1, ""},
     {"crack_initiation_ratio_bond_breakage", "σ_ci (bond breakage) / UCS", 1, ""},
@@ -39,6 +45,13 @@ std::string fmt(double v, int digits) {
   os.precision(digits);
   os << v;
   return os.str();
+}
+
+std::string flags_text(const Json& report) {
+  if (!report.is_object() || !report.contains("flags") || !report["flags"].is_array() || report["flags"].empty()) return "–";
+  std::string out;
+  for (const auto& f : report["flags"]) out += (out.empty() ? "" : ", ") + f.get<std::string>();
+  return out;
 }
 
 namespace {
