@@ -7,6 +7,7 @@
 #include <random>
 
 #include "components/analysis/moduli.hpp"
+#include "framework/cli/suite_parts.hpp"
 #include "framework/measure.hpp"
 
 using namespace rockdem;
@@ -169,4 +170,14 @@ TEST_CASE("flags: a stage of zero width is flagged", "[measurements]") {
   CHECK(curve_flags(c, mk, m).empty());
   mk.stages[1].strain_to = mk.stages[1].strain_from;  // σ_ci at σ_cc's point
   CHECK(curve_flags(c, mk, m) == std::vector<std::string>{"zero_width_stage"});
+}
+
+TEST_CASE("suite table: the interior and ISRM figures have rows, each test's flags are listed", "[measurements]") {
+  const suite::Properties p{{"young_modulus", 66e9}, {"young_modulus_interior", 51e9}, {"secant_modulus_at_half_peak", 84e9}};
+  const std::string md = suite::table({"jiang_bond"}, {p}, YAML::Node());
+  CHECK_THAT(md, Catch::Contains("| E, interior strain [GPa] | 51 |") && Catch::Contains("| secant modulus at 50 % of UCS [GPa] | 84 |"));
+  Json report = Json::object();
+  CHECK(suite::flags_text(report) == "–");
+  report["flags"] = Json::array({"second_peak", "zero_width_stage"});
+  CHECK(suite::flags_text(report) == "second_peak, zero_width_stage");
 }
