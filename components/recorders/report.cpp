@@ -366,8 +366,8 @@ class Report final : public Recorder {
     started_ = !curve_.axial_stress.empty();
   }
 
-  // Stress against axial, lateral and volumetric strain, the cumulative bond breaks against the axial strain on a
-  // second axis, the stage bounds marked (compression).
+  // Stress against axial, lateral and volumetric strain (in compression also the interior strains), the cumulative
+  // bond breaks against the axial strain on a second axis, the stage bounds marked (compression).
   void write_picture(const analysis::Marked* mk, const std::string& stress_label) const {
     svg::Chart curves{"stress against strain, bond breaks", std::string("strain [%] (") + (test_ == Test::tension ? "extension" : "compression") + " positive)",
                       stress_label, {}, {}, "cumulative bond breaks", {}};
@@ -380,6 +380,19 @@ class Report final : public Recorder {
       br.x.push_back(100 * curve_.axial_strain[k]), br.y.push_back(curve_.cracks[k]);
     }
     curves.lines = {ax, lat, vol};
+    // The interior strain beside the boundary's, where it was measured at every point.
+    const auto& ia = curve_.interior_axial_strain;
+    const auto& il = curve_.interior_lateral_strain;
+    if (test_ == Test::compression && ia.size() == curve_.axial_stress.size() && il.size() == ia.size() &&
+        std::all_of(ia.begin(), ia.end(), [](double v) { return std::isfinite(v); }) &&
+        std::all_of(il.begin(), il.end(), [](double v) { return std::isfinite(v); })) {
+      svg::Line iax{"axial, interior", {}, {}}, ilat{"lateral, interior", {}, {}};
+      for (size_t k = 0; k < ia.size(); ++k) {
+        iax.x.push_back(100 * ia[k]), iax.y.push_back(ax.y[k]);
+        ilat.x.push_back(100 * il[k]), ilat.y.push_back(ax.y[k]);
+      }
+      curves.lines.push_back(iax), curves.lines.push_back(ilat);
+    }
     if (test_ == Test::brazilian) curves.lines = {ax};
     curves.right = {br};
     if (mk) {
