@@ -38,6 +38,8 @@ find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+# NLopt (Debian's libnlopt-cxx-dev): the derivative-free algorithms of `rockdem calibrate`.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 # The engine, the laws and the components: one library (the registry's Catalog calls each folder's register
 # function, so they link together); the layers are kept by what each folder includes (tests/layers.cmake).
@@ -55,7 +57,7 @@ target_compile_definitions(rockdem_core PUBLIC
 file(GLOB ROCKDEM_APP_SOURCES CONFIGURE_DEPENDS framework/cli/*.cpp)
 list(REMOVE_ITEM ROCKDEM_APP_SOURCES ${CMAKE_SOURCE_DIR}/framework/cli/main.cpp)
 add_library(rockdem_app STATIC ${ROCKDEM_APP_SOURCES})
-target_link_libraries(rockdem_app PUBLIC rockdem_core)
+target_link_libraries(rockdem_app PUBLIC rockdem_core PkgConfig::NLOPT)
 add_executable(rockdem framework/cli/main.cpp)
 target_link_libraries(rockdem PRIVATE rockdem_app)
 

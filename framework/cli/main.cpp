@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/cli/calibrate.hpp"
 #include "framework/cli/contact_test.hpp"
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
@@ -29,15 +30,19 @@ const char* usage =
     "  (--jobs N: tests at once, each in its own process; --specimen-cache DIR: where built specimens are kept)\n"
     "  rockdem check SCENARIO [--set key.path=value]...\n"
     "  rockdem tradeoff FILE [--out DIR] [--set ...] [--jobs N]   speed against error of each setting (a `tradeoff:` file)\n"
+    "  rockdem calibrate FILE [--out DIR] [--resume] [--jobs N] [--seeds N] [--max-evals N]   fit a suite to lab targets (a `calibrate:` file)\n"
+    "  rockdem calibrate SUITE --targets FILE --free key=lo:hi[:log],... [--seeds N|a,b,..] [--jobs N] [--max-evals N]\n"
     "  rockdem resume RUN_FOLDER [--threads N] [--quiet]   continue a killed run from its checkpoint\n"
     "  rockdem contact TEST [--out DIR] [--set key.path=value]...   two-particle contact test\n"
-    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, suite, tradeoff, contact_test\n"
+    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, suite, tradeoff, calibrate, contact_test\n"
     "  rockdem bench [SCENARIO] [--json] [--set key.path=value]... [--threads N]\n";
 
 struct Args {
   std::string command, scenario, out, kind;
-  std::vector<std::string> laws;
-  std::string specimen_cache;
+  std::vector<std::string> laws, free, seeds;
+  std::string specimen_cache, targets;
+  int max_evals = 0;
+  bool resume = false;
   int jobs = 1;
   std::vector<std::string> sets;
   int threads = 1;
@@ -83,7 +88,15 @@ Args parse_args(int argc, char** argv) {
       std::istringstream in(v);
       while (std::getline(in, item, ','))
         if (!item.empty()) a.laws.push_back(item);
-    } else if (s == "--quiet") a.quiet = true;
+    } else if (s == "--free" || s == "--seeds") {
+      std::string v = value(s.c_str()), item;
+      std::istringstream in(v);
+      while (std::getline(in, item, ','))
+        if (!item.empty()) (s == "--free" ? a.free : a.seeds).push_back(item);
+    } else if (s == "--targets") a.targets = value("--targets");
+    else if (s == "--max-evals") a.max_evals = count("--max-evals");
+    else if (s == "--resume") a.resume = true;
+    else if (s == "--quiet") a.quiet = true;
     else if (s == "--unsafe-lua") a.unsafe_lua = true;
     else if (s == "--json") a.json = true;
     else if (s.starts_with("--")) bad_usage("unknown option " + s);
@@ -135,6 +148,12 @@ int cmd_list(const std::string& kind) {
   if (want("tradeoff")) {
     print_table("tradeoff", "a tradeoff file (rockdem tradeoff FILE): settings traded for speed, against a reference", tradeoff_table());
     print_table("tradeoff.variants", "one setting and the values tried", tradeoff_variant_table());
+  }
+  if (want("calibrate")) {
+    print_table("calibrate", "a calibrate file (rockdem calibrate FILE): free parameters of a suite fitted to lab targets", calibrate_table());
+    print_table("calibrate.free", "one parameter searched", calibrate_free_table());
+    print_table("calibrate.figures", "one figure of the objective", calibrate_figure_table());
+    print_table("calibrate.constraints", "one constraint on a seed mean (exactly one of min, max, equals)", calibrate_constraint_table());
   }
   if (want("suite")) {
     print_table("suite", "a suite file (rockdem run SUITE): tests of one law, tabled beside lab targets", suite_table());
@@ -227,6 +246,20 @@ SuiteOptions suite_options(const Args& a) {
   return o;
 }
 
+CalibrateOptions calibrate_options(const Args& a) {
+  CalibrateOptions o;
+  o.out_dir = a.out;
+  o.sets = a.sets;
+  o.jobs = a.jobs;
+  o.quiet = a.quiet;
+  o.resume = a.resume;
+  o.max_evals = a.max_evals;
+  o.targets = a.targets;
+  o.free = a.free;
+  o.seeds = a.seeds;
+  return o;
+}
+
 int cmd_compare(const Args& a) {
   if (a.scenario.empty()) bad_usage("compare needs a scenario or suite file");
   if (a.laws.size() < 2) bad_usage("compare needs --laws with at least two law names, e.g. --laws jiang_bond,parallel_bond");
@@ -238,6 +271,7 @@ int cmd_compare(const Args& a) {
 int cmd_run(const Args& a) {
   if (a.scenario.empty()) bad_usage("run needs a scenario file");
   if (is_tradeoff_file(a.scenario)) bad_usage(a.scenario + " is a tradeoff file: run it with `rockdem tradeoff " + a.scenario + "`");
+  if (is_calibrate_file(a.scenario)) bad_usage(a.scenario + " is a calibrate file: run it with `rockdem calibrate " + a.scenario + "`");
   if (is_suite_file(a.scenario)) {
     const std::string dir = run_suite(a.scenario, suite_options(a));
     std::fprintf(stderr, "suite folder: %s (suite.md, suite.json, suite.svg; one folder per test)\n", dir.c_str());
@@ -265,6 +299,7 @@ int main(int argc, char** argv) {
     if (a.command == "check") {
       if (a.scenario.empty()) bad_usage("check needs a scenario file");
       if (is_tradeoff_file(a.scenario)) check_tradeoff(a.scenario, a.sets);
+      else if (is_calibrate_file(a.scenario)) check_calibrate(a.scenario, calibrate_options(a));
       else if (is_suite_file(a.scenario)) check_suite(a.scenario, a.sets);
       else Scenario::build(ConfigTree::load_file(a.scenario, a.sets, a.unsafe_lua), a.unsafe_lua);
       std::printf("%s: ok\n", a.scenario.c_str());
@@ -295,6 +330,14 @@ int main(int argc, char** argv) {
       o.quiet = a.quiet;
       const std::string dir = run_tradeoff(a.scenario, o);
       std::fprintf(stderr, "tradeoff folder: %s (tradeoff.md, tradeoff.json, tradeoff.csv, tradeoff.svg)\n", dir.c_str());
+      return 0;
+    }
+    if (a.command == "calibrate") {
+      if (a.scenario.empty() || (!is_calibrate_file(a.scenario) && !is_suite_file(a.scenario)))
+        bad_usage("calibrate needs a calibrate file (`calibrate:` at the top) or a suite with --targets and --free");
+      if (!is_calibrate_file(a.scenario) && a.free.empty()) bad_usage("calibrate SUITE needs --free key=lo:hi[,key=lo:hi]");
+      const std::string dir = run_calibrate(a.scenario, calibrate_options(a));
+      std::fprintf(stderr, "calibrate folder: %s (result.md, result.yaml, calibrate.csv, calibrate.log, state.json, convergence.svg)\n", dir.c_str());
       return 0;
     }
     if (a.command == "--help" || a.command == "-h" || a.command == "help") {

@@ -32,7 +32,7 @@ void run_children(const std::vector<ChildRun>& runs, int jobs, const std::functi
       if (started) started(next);
       const pid_t pid = fork();
       if (pid == 0) {
-        std::freopen("/dev/null", "w", stderr);
+        std::freopen(runs[next].output.empty() ? "/dev/null" : runs[next].output.c_str(), "w", stderr);
         execv(self.c_str(), argv.data());
         _exit(127);
       }

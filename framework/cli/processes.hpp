@@ -11,6 +11,7 @@ namespace rockdem {
 struct ChildRun {
   std::vector<std::string> args;  // after the program name: {"run", scenario, "--out", dir, ...}
   std::string log;                // the run's log.txt, read for the error when it fails
+  std::string output;             // where the child's stderr goes (default: nowhere)
 };
 
 struct ChildResult {

@@ -296,17 +296,19 @@ Json suite_report(const SuiteSpec& spec, const std::vector<TestResult>& results,
 
 }  // namespace
 
-bool is_suite_file(const std::string& path) {
+bool is_yaml_with_key(const std::string& path, const char* key) {
   std::error_code ec;
   if (!path.ends_with(".yaml") && !path.ends_with(".yml")) return false;
-  if (!std::filesystem::is_regular_file(path, ec)) return false;  // the scenario loader says what it is instead
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   try {
     YAML::Node n = YAML::LoadFile(path);
-    return n.IsMap() && n["suite"].IsDefined();
-  } catch (const YAML::Exception&) {
+    return n.IsMap() && n[key].IsDefined();
+  } catch (const std::exception&) {
     return false;  // the scenario loader reports the malformed file with its line
   }
 }
+
+bool is_suite_file(const std::string& path) { return is_yaml_with_key(path, "suite"); }
 
 void check_suite(const std::string& path, const std::vector<std::string>& sets) {
   build_tests(parse_suite(path, sets));

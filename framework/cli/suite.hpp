@@ -24,6 +24,9 @@ ParamTable suite_test_table();
 
 // True when the file is a suite (its top level has `suite:`).
 bool is_suite_file(const std::string& path);
+// True when `path` is a readable YAML file whose top level is a map with `key` (suite, tradeoff, calibrate);
+// anything else is left to the scenario loader, which reports it with its cause.
+bool is_yaml_with_key(const std::string& path, const char* key);
 
 // Validates the suite and builds every test (nothing runs): ConfigError on the first mistake.
 void check_suite(const std::string& path, const std::vector<std::string>& sets);

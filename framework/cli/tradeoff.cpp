@@ -49,16 +49,7 @@ ParamTable tradeoff_variant_table() {
   return t;
 }
 
-bool is_tradeoff_file(const std::string& path) {
-  // Anything but a readable YAML file is left to the scenario loader, which reports it with its cause.
-  if ((!path.ends_with(".yaml") && !path.ends_with(".yml")) || !fs::is_regular_file(path)) return false;
-  try {
-    YAML::Node n = YAML::LoadFile(path);
-    return n.IsMap() && n["tradeoff"].IsDefined();
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool is_tradeoff_file(const std::string& path) { return is_yaml_with_key(path, "tradeoff"); }
 
 namespace {
 
