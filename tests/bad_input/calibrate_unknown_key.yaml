@@ -1,4 +1,4 @@
-# expect: free.0.hgh: unknown key
+# expect: free[0].hgh: unknown key
 calibrate: bad
 suite: ../calibrate/tiny_suite.yaml
 free:

@@ -1,4 +1,4 @@
-# expect: free.0.lo: 
+# expect: free[0].lo: 
 calibrate: bad
 suite: ../calibrate/tiny_suite.yaml
 free:

@@ -121,7 +121,7 @@ TEST_CASE("calibrate: a bad calibrate file is refused with file, line and key (e
   };
   const std::string free = "free:\n  - {key: contact_law.tensile_strength, lo: 10 MPa, hi: 40 MPa}\n";
   refused("unknown_key", free + "sedes: 3\n", "sedes: unknown key");
-  refused("unknown_free_key", "free:\n  - {key: contact_law.tensile_strength, lo: 10 MPa, hi: 40 MPa, lg: true}\n", "free.0.lg: unknown key");
+  refused("unknown_free_key", "free:\n  - {key: contact_law.tensile_strength, lo: 10 MPa, hi: 40 MPa, lg: true}\n", "free[0].lg: unknown key");
   refused("lo_above_hi", "free:\n  - {key: contact_law.tensile_strength, lo: 40 MPa, hi: 40 MPa}\n", "must be below hi");
   refused("algorithm", free + "algorithm: newton\n", "algorithm: 'newton' is not allowed");
   refused("log_zero", "free:\n  - {key: contact_law.tensile_strength, lo: 0 MPa, hi: 40 MPa, log: true}\n", "log: true needs lo > 0");
