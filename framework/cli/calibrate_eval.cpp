@@ -263,9 +263,11 @@ Evaluation from_json(const Json& j) {
   e.runs_ok = j.value("runs_ok", false);
   e.reason = j.value("reason", "");
   e.wall = num(j.value("wall_seconds", Json()));
-  for (const auto& v : j.value("constraints", Json::array())) e.g.push_back(num(v));
-  for (const auto& [k, v] : j.value("mean", Json::object()).items()) e.mean[k] = num(v);
-  for (const auto& [k, v] : j.value("sd", Json::object()).items()) e.sd[k] = num(v);
+  // Named copies: iterating items() of the temporary value() returns would read freed memory.
+  const Json g = j.value("constraints", Json::array()), mean = j.value("mean", Json::object()), sd = j.value("sd", Json::object());
+  for (const auto& v : g) e.g.push_back(num(v));
+  for (const auto& [k, v] : mean.items()) e.mean[k] = num(v);
+  for (const auto& [k, v] : sd.items()) e.sd[k] = num(v);
   return e;
 }
 

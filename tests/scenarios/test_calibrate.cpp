@@ -79,7 +79,7 @@ TEST_CASE("calibrate: a tiny suite calibrated end to end, then resumed without r
   CHECK(read_json(out + "/state.json")["evaluations"] == evals);
 }
 
-TEST_CASE("calibrate: a point the runs refuse (exit 2) is infeasible, not an error; the short form", "[calibrate][cli]") {
+TEST_CASE("calibrate: a point the runs refuse (exit 2) is infeasible, not an error, and the short form", "[calibrate][cli]") {
   const std::string out = test::temp_dir("calibrate_refused");
   const std::string dir = std::string(ROCKDEM_TESTS_DIR) + "/calibrate";
   fs::create_directories(out);

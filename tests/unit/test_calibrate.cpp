@@ -79,7 +79,7 @@ TEST_CASE("calibrate: an objective figure missing from a seed makes the point in
   CHECK_THAT(e.reason, Catch::Contains("young_modulus"));
 }
 
-TEST_CASE("calibrate: bands from the targets file: relative, absolute, range, minimum; none without one", "[calibrate]") {
+TEST_CASE("calibrate: bands from the targets file: relative, absolute, range, minimum, and none without one", "[calibrate]") {
   const YAML::Node t = YAML::Load(
       "{ucs: {value: 200.0e6, tolerance: 0.1, relative: true}, nu: {value: 0.26, tolerance: 0.05, relative: false},"
       " ci: {value: 0.45, range: [0.35, 0.55]}, ratio: {value: 21.5, minimum: 15}, c: {value: 30.0e6}}");
