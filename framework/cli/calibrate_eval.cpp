@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <set>
 
 #include "framework/cli/calibrate_parts.hpp"
@@ -173,7 +174,7 @@ Json params_json(const Spec& s, const std::vector<double>& x) {
 
 }  // namespace
 
-Evaluation evaluate(const Spec& s, const CalibrateOptions& opt, const std::string& dir, int index, const std::vector<double>& x) {
+Evaluation evaluate(const Spec& s, const CalibrateOptions& opt, const std::string& dir, int index, const std::vector<double>& x, bool first_alone) {
   char name[32];
   std::snprintf(name, sizeof name, "eval_%04d", index);
   const fs::path edir = fs::path(dir) / name;
@@ -212,9 +213,12 @@ Evaluation evaluate(const Spec& s, const CalibrateOptions& opt, const std::strin
     const std::string why = c.exit_code == 0 ? "" : last_line(runs[r].output);
     write_json((edir / ("seed_" + seed + ".json")).string(), Json{{"exit", c.exit_code}, {"error", why.empty() ? c.error : why}, {"wall_seconds", c.wall_seconds}});
   };
+  // The jobs not taken by seeds go to the tests of each suite (one seed left to run: its tests two at once).
+  const size_t at_once = std::max<size_t>(1, std::min<size_t>(size_t(std::max(opt.jobs, 1)), runs.size()));
+  for (auto& c : runs) c.args.insert(c.args.end(), {"--jobs", std::to_string(std::max<size_t>(1, size_t(std::max(opt.jobs, 1)) / at_once))});
   // The first run of a calibration runs alone: it builds the specimens every other run loads from the cache.
   std::error_code ec;
-  const bool first = !fs::is_directory(cache, ec) || fs::is_empty(cache, ec);
+  const bool first = first_alone && (!fs::is_directory(cache, ec) || fs::is_empty(cache, ec));
   const size_t alone = first && !runs.empty() ? 1 : 0;
   std::vector<ChildRun> head(runs.begin(), runs.begin() + long(alone)), rest(runs.begin() + long(alone), runs.end());
   run_children(head, 1, nullptr, finished);

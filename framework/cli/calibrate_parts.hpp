@@ -85,8 +85,9 @@ double merit(const Spec& s, const Evaluation& e, double fallback);
 std::string exact(double v);
 std::string cache_key(const std::vector<double>& x);
 
-// Runs (or reads back) every seed of the point into DIR/eval_NNNN/seed_S/ and scores it.
-Evaluation evaluate(const Spec& s, const CalibrateOptions& opt, const std::string& dir, int index, const std::vector<double>& x);
+// Runs (or reads back) every seed of the point into DIR/eval_NNNN/seed_S/ and scores it. With `first_alone`
+// and an empty specimen cache, the first seed runs before the others (it builds the specimens they load).
+Evaluation evaluate(const Spec& s, const CalibrateOptions& opt, const std::string& dir, int index, const std::vector<double>& x, bool first_alone);
 
 Json to_json(const Evaluation& e);
 Evaluation from_json(const Json& j);

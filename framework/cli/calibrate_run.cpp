@@ -59,6 +59,7 @@ struct Search {
   double worst = 1;                     // the largest objective seen so far in this search's order
   std::set<size_t> announced, warned;           // evaluations whose progress line was printed
   std::exception_ptr failure;
+  bool ran = false;                     // a point was run in this process (the specimens are built)
 
   std::vector<double> physical(const double* u) const {
     std::vector<double> x(s.free.size());
@@ -78,7 +79,8 @@ struct Search {
         std::fprintf(stderr, "calibrate %s: %s (read back from state.json)\n", s.name.c_str(), summary_line(s, evals[it->second]).c_str());
       return evals[it->second];
     }
-    Evaluation e = evaluate(s, opt, dir, int(evals.size()), x);
+    Evaluation e = evaluate(s, opt, dir, int(evals.size()), x, !ran);
+    ran = ran || !e.cached;
     e.index = int(evals.size());
     cache[key] = evals.size();
     announced.insert(evals.size());
@@ -115,7 +117,7 @@ std::string run_calibrate_spec(const Spec& s, const CalibrateOptions& opt) {
   const std::string out = !opt.out_dir.empty() ? opt.out_dir : opt.resume ? base : unused_folder(base);
   make_run_folder(out);
   FolderLock lock(out);
-  Search search{s, opt, out, setup_of(s), {}, {}, 1, {}, {}, nullptr};
+  Search search{s, opt, out, setup_of(s), {}, {}, 1, {}, {}, nullptr, false};
   const std::string state_file = out + "/state.json";
   if (fs::is_regular_file(state_file)) {
     const Json state = read_json(state_file);

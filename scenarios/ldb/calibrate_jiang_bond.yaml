@@ -2,7 +2,8 @@
 # constraints a sound bonded specimen should meet (keys a report does not have yet are said to be not
 # measured, and count as met):
 #   rockdem calibrate scenarios/ldb/calibrate_jiang_bond.yaml --jobs 2
-# Each point runs the whole suite (six tests) five times: about 4 minutes a point on the 2-core machine.
+# Each point runs the whole suite (six tests) once per seed: five suite runs, each about 44 s of one core on
+# the loaded 2-core machine (the README's measurement), so a point takes a few minutes at --jobs 2.
 calibrate: ldb_calibrate_jiang_bond
 description: jiang_bond's tensile and shear strengths against UCS, E and both tensile strengths of Lac du Bonnet granite.
 suite: suite.yaml

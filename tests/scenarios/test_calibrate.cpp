@@ -77,6 +77,23 @@ TEST_CASE("calibrate: a tiny suite calibrated end to end, then resumed without r
   CHECK_THAT(folders.output, Catch::Contains("read back from its folder"));
   CHECK(suite_files(out) == before);
   CHECK(read_json(out + "/state.json")["evaluations"] == evals);
+
+  // A point killed halfway: its finished seed is kept, the other runs again.
+  fs::remove(out + "/state.json");
+  fs::remove(out + "/eval_0001/evaluation.json");
+  fs::remove(out + "/eval_0001/seed_2.json");
+  const auto seed1 = fs::last_write_time(out + "/eval_0001/seed_1/suite.md");
+  auto killed = test::run_cli("calibrate " + file + " --jobs 2 --quiet --out " + out);
+  INFO(killed.output);
+  REQUIRE(killed.status == 0);
+  CHECK(fs::last_write_time(out + "/eval_0001/seed_1/suite.md") == seed1);
+  CHECK(fs::last_write_time(out + "/eval_0001/seed_2/suite.md") != before.at(out + "/eval_0001/seed_2/suite.md"));
+  CHECK(read_json(out + "/state.json")["evaluations"][1]["mean"] == evals[1]["mean"]);  // the same runs, the same numbers
+
+  // The folder of another set-up (other seeds) is refused, not mixed in.
+  auto other = test::run_cli("calibrate " + file + " --seeds 3 --quiet --out " + out);
+  CHECK(other.status == 2);
+  CHECK_THAT(other.output, Catch::Contains("made by another calibration"));
 }
 
 TEST_CASE("calibrate: a point the runs refuse (exit 2) is infeasible, not an error, and the short form", "[calibrate][cli]") {
