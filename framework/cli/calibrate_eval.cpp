@@ -31,11 +31,15 @@ std::string cache_key(const std::vector<double>& x) {
 
 namespace {
 
-// Numbers: the first found wins; booleans (1/0): every report that has the key must say true.
-void add_figures(std::map<std::string, double>& out, const Json& j) {
+// Numbers: the first found wins; booleans (1/0): every report that has the key must say true. A nested
+// object's members are named with dots (bonds_broken.shear); lists are left out.
+void add_figures(std::map<std::string, double>& out, const Json& j, const std::string& prefix = "") {
   if (!j.is_object()) return;
-  for (const auto& [k, v] : j.items()) {
-    if (v.is_boolean()) {
+  for (const auto& [name, v] : j.items()) {
+    const std::string k = prefix + name;
+    if (v.is_object()) {
+      add_figures(out, v, k + ".");
+    } else if (v.is_boolean()) {
       const double b = v.get<bool>() ? 1 : 0;
       out[k] = out.count(k) ? std::min(out[k], b) : b;
     } else if (v.is_number() && !out.count(k)) {
@@ -112,7 +116,7 @@ void score(const Spec& s, const std::vector<std::map<std::string, double>>& seed
       mean /= double(v.size());
       sd = 0;
       for (double x : v) sd += (x - mean) * (x - mean);
-      sd = v.size() > 1 ? std::sqrt(sd / double(v.size() - 1)) : 0;
+      sd = v.size() > 1 ? std::sqrt(sd / double(v.size() - 1)) : std::nan("");  // none from one seed
     }
     e.mean[name] = mean, e.sd[name] = sd;
     // An objective figure must be measured in every seed: a mean over the seeds that happened to report it

@@ -153,8 +153,23 @@ std::string result_md(const Spec& s, const std::vector<Evaluation>& evals, const
      << "Objective: Σ w·((mean − target)/band)² over the figures below (seed means). Constraints: "
      << (s.algorithm == "cobyla" ? "COBYLA's own inequality constraints" : "a penalty of " + fmt(s.penalty) + "·g² for a violation g (relative to the bound)")
      << "; a point whose runs were refused (exit 2: an inadmissible parameter set) or failed is infeasible.\n\n";
-  if (!best) return md.str() + "**No feasible point was found.** See calibrate.csv for every evaluation.\n";
-  md << "## Best feasible point: eval " << best->index << ", objective " << fmt(best->objective, 5) << "\n\n| parameter | value | lo | hi | log |\n|---|---|---|---|---|\n";
+  if (!best) {
+    // The point nearest to feasible: the smallest sum of violations among points whose runs finished.
+    auto violation = [](const Evaluation& e) {
+      double v = 0;
+      for (double g : e.g) v += std::isfinite(g) && g > 0 ? g : 0;
+      return v;
+    };
+    for (const auto& e : evals)
+      if (e.runs_ok && std::isfinite(e.objective) && (!best || violation(e) < violation(*best) || (violation(e) == violation(*best) && e.objective < best->objective)))
+        best = &e;
+    md << "**No feasible point was found** (every evaluation is in calibrate.csv).\n\n";
+    if (!best) return md.str();
+    md << "## The least infeasible point: eval " << best->index << ", objective " << fmt(best->objective, 5) << " (" << best->reason << ")\n\n";
+  } else {
+    md << "## Best feasible point: eval " << best->index << ", objective " << fmt(best->objective, 5) << "\n\n";
+  }
+  md << "| parameter | value | lo | hi | log |\n|---|---|---|---|---|\n";
   for (size_t k = 0; k < s.free.size(); ++k)
     md << "| " << s.free[k].key << " | " << fmt(best->x[k], 6) << " | " << s.free[k].lo_text << " | " << s.free[k].hi_text << " | "
        << (s.free[k].log ? "yes" : "no") << " |\n";
@@ -165,7 +180,7 @@ std::string result_md(const Spec& s, const std::vector<Evaluation>& evals, const
        << fmt(f.band, 4) << " | " << fmt((m - f.target) / f.band, 3) << " | " << fmt(f.weight) << " |\n";
   }
   if (!s.constraints.empty()) {
-    md << "\n| constraint | mean ± sd | g (≤ 0 is met) | at the best point |\n|---|---|---|---|\n";
+    md << "\n| constraint | mean ± sd | g (≤ 0 is met) | at this point |\n|---|---|---|---|\n";
     for (size_t c = 0; c < s.constraints.size(); ++c) {
       const auto& con = s.constraints[c];
       const double g = c < best->g.size() ? best->g[c] : std::nan("");
@@ -174,6 +189,7 @@ std::string result_md(const Spec& s, const std::vector<Evaluation>& evals, const
     }
     md << "\nBinding: within 5 % of its bound.\n";
   }
+  if (law.empty()) return md.str();
   md << "\n## Law file\n\n`result.yaml`, to load with `law: " << "PATH/result.yaml` (or `--set law=PATH/result.yaml`):\n\n```yaml\n" << law << "```\n";
   return md.str();
 }

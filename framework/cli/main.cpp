@@ -337,7 +337,8 @@ int main(int argc, char** argv) {
         bad_usage("calibrate needs a calibrate file (`calibrate:` at the top) or a suite with --targets and --free");
       if (!is_calibrate_file(a.scenario) && a.free.empty()) bad_usage("calibrate SUITE needs --free key=lo:hi[,key=lo:hi]");
       const std::string dir = run_calibrate(a.scenario, calibrate_options(a));
-      std::fprintf(stderr, "calibrate folder: %s (result.md, result.yaml, calibrate.csv, calibrate.log, state.json, convergence.svg)\n", dir.c_str());
+      std::fprintf(stderr, "calibrate folder: %s (result.md, %scalibrate.csv, calibrate.log, state.json, convergence.svg)\n", dir.c_str(),
+                   std::filesystem::is_regular_file(dir + "/result.yaml") ? "result.yaml, " : "no feasible point, so no result.yaml; ");
       return 0;
     }
     if (a.command == "--help" || a.command == "-h" || a.command == "help") {
