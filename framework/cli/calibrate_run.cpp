@@ -77,6 +77,7 @@ struct Search {
     if (auto it = cache.find(key); it != cache.end()) {
       if (announced.insert(it->second).second && !opt.quiet)
         std::fprintf(stderr, "calibrate %s: %s (read back from state.json)\n", s.name.c_str(), summary_line(s, evals[it->second]).c_str());
+      warn_unmeasured(evals[it->second]);
       return evals[it->second];
     }
     Evaluation e = evaluate(s, opt, dir, int(evals.size()), x, !ran);
@@ -97,9 +98,17 @@ struct Search {
   void warn_unmeasured(const Evaluation& e) {
     if (!e.runs_ok || opt.quiet) return;
     for (size_t c = 0; c < s.constraints.size() && c < e.g.size(); ++c)
-      if (!std::isfinite(e.g[c]) && warned.insert(c).second)
-        std::fprintf(stderr, "calibrate %s: warning: constraint `%s` not measured: the suite's reports have no '%s'; it counts as met\n",
-                     s.name.c_str(), s.constraints[c].text.c_str(), s.constraints[c].figure.c_str());
+      if (!std::isfinite(e.g[c]) && warned.insert(c).second) {
+        // The keys of the figure (both of a ratio) that no report has.
+        const std::string& f = s.constraints[c].figure;
+        std::string missing;
+        for (const std::string& part : {f.substr(0, f.find('/')), f.find('/') == std::string::npos ? std::string() : f.substr(f.find('/') + 1)}) {
+          const auto it = e.mean.find(part);
+          if (!part.empty() && (it == e.mean.end() || !std::isfinite(it->second))) missing += (missing.empty() ? "'" : ", '") + part + "'";
+        }
+        std::fprintf(stderr, "calibrate %s: warning: constraint `%s` not measured: the suite's reports have no %s; it counts as met\n",
+                     s.name.c_str(), s.constraints[c].text.c_str(), missing.empty() ? ("'" + f + "'").c_str() : missing.c_str());
+      }
   }
 
   double objective(const double* u) {

@@ -48,6 +48,7 @@ TEST_CASE("calibrate: a tiny suite calibrated end to end, then resumed without r
   const std::string log = test::read_text(out + "/calibrate.log");
   CHECK(std::count(log.begin(), log.end(), '\n') == long(evals.size()) + 1);
   // Keys no report has yet are said to be not measured, not a failure.
+  CHECK_THAT(r.output, Catch::Contains("warning: constraint `admissible == true` not measured: the suite's reports have no 'admissible'"));
   CHECK_THAT(log, Catch::Contains("tangent_modulus_at_half_peak/initial_tangent_modulus >= 0.85: not measured"));
   const std::string md = test::read_text(out + "/result.md");
   CHECK_THAT(md, Catch::Contains("Best feasible point"));
