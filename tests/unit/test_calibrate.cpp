@@ -131,3 +131,24 @@ TEST_CASE("calibrate: a bad calibrate file is refused with file, line and key (e
   refused("unknown_set_key", "free:\n  - {key: contact_law.tensile_strenth, lo: 10 MPa, hi: 40 MPa}\n", "tensile_strenth");
   refused("seeds", free + "seeds: [1, x]\n", "'x' is not a whole number");
 }
+
+TEST_CASE("calibrate: a seed's figures: suite.json's properties, then the suite's report, then each test's", "[calibrate]") {
+  const std::string dir = test::temp_dir("calibrate_figures");
+  std::filesystem::create_directories(dir + "/uniaxial");
+  std::filesystem::create_directories(dir + "/biaxial");
+  test::write_text(dir + "/suite.json", R"({"properties": {"ucs": 2.0e8, "crack_damage_ratio": 0.8},
+    "tests": [{"name": "uniaxial", "folder": "uniaxial"}, {"name": "biaxial", "folder": "biaxial"}]})");
+  test::write_text(dir + "/report.json", R"({"ucs": 1.0, "sigma_cd": 1.6e8, "bonds_broken": {"shear": 40, "tension": 10}})");
+  test::write_text(dir + "/uniaxial/report.json", R"({"sigma_cd": 1.0, "tangent_modulus_at_half_peak": 60.0e9,
+    "initial_tangent_modulus": 66.0e9, "admissible": true, "stages": [{"name": "x"}]})");
+  test::write_text(dir + "/biaxial/report.json", R"({"tangent_modulus_at_half_peak": 1.0, "admissible": false, "broken_bond_fraction_at_half_peak": 0.01})");
+  const auto f = figures_of(dir);
+  CHECK(f.at("ucs") == 2.0e8);       // the suite's property, not its report's
+  CHECK(f.at("sigma_cd") == 1.6e8);  // the suite's report before a test's
+  CHECK(figure_value(f, "sigma_cd/ucs") == Approx(0.8));
+  CHECK(figure_value(f, "tangent_modulus_at_half_peak/initial_tangent_modulus") == Approx(60.0 / 66.0));  // the first test's
+  CHECK(f.at("broken_bond_fraction_at_half_peak") == 0.01);  // from the one test that has it
+  CHECK(f.at("admissible") == 0);    // true only when every report that has it says so
+  CHECK(figure_value(f, "bonds_broken.shear/bonds_broken.tension") == 4);
+  CHECK_FALSE(f.count("stages"));
+}
