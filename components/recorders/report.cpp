@@ -13,6 +13,7 @@
 #include "components/analysis/macro_properties.hpp"
 #include "components/analysis/moduli.hpp"
 #include "components/analysis/report_keys.hpp"
+#include "components/recorders/admissibility_section.hpp"
 #include "framework/csv.hpp"
 #include "framework/file_io.hpp"
 #include "framework/json.hpp"
@@ -138,20 +139,7 @@ class Report final : public Recorder {
     json[key::phase] = phase_;
     md << "# Report: " << test_name << " (phase " << phase_ << ")\n\nlaw `" << law_ << "`, " << particles_
        << " particles, specimen hash `" << hash_ << "`\n\n";
-    // Whether the parameter set keeps inside the physical bounds of its bonds (contact_laws/README.md §4).
-    const auto& bounds = sim.contacts->inadmissible();
-    json[key::admissible] = bounds.empty();
-    if (bounds.empty()) {
-      md << "The parameter set is physically admissible (contact_laws/README.md §4).\n\n";
-    } else {
-      Json& list = json[key::inadmissible_bounds] = Json::array();
-      md << "**The parameter set is not physically admissible** (run with `admissible: false`):\n\n";
-      for (const auto& v : bounds) {
-        list.push_back(v.key + ": " + v.bound);
-        md << "- `" << v.key << "`: " << v.bound << "\n";
-      }
-      md << "\n";
-    }
+    admissibility_section(json, md, sim.contacts->inadmissible());
     md << "| property | value |\n|---|---|\n";
     try {
       if (test_ == Test::brazilian) brazilian(json, md, sim);

@@ -47,9 +47,9 @@ TEST_CASE("calibrate: a tiny suite calibrated end to end, then resumed without r
   CHECK_THAT(r.output, Catch::Contains("calibrate tiny_calibration: eval 0000 contact_law.tensile_strength="));
   const std::string log = test::read_text(out + "/calibrate.log");
   CHECK(std::count(log.begin(), log.end(), '\n') == long(evals.size()) + 1);
-  // Keys no report has yet are said to be not measured, not a failure.
-  CHECK_THAT(r.output, Catch::Contains("warning: constraint `admissible == true` not measured: the suite's reports have no 'admissible'"));
-  CHECK_THAT(log, Catch::Contains("tangent_modulus_at_half_peak/initial_tangent_modulus >= 0.85: not measured"));
+  // Every constraint of the file is measured by the reports (a missing key would be said to be not measured).
+  CHECK_THAT(log, !Catch::Contains("not measured"));
+  CHECK_THAT(log, Catch::Contains("[admissible == true: 1 met]"));
   const std::string md = test::read_text(out + "/result.md");
   CHECK_THAT(md, Catch::Contains("Best feasible point"));
   CHECK_THAT(md, Catch::Contains("| ucs |"));
