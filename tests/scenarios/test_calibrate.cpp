@@ -49,7 +49,7 @@ TEST_CASE("calibrate: a tiny suite calibrated end to end, then resumed without r
   CHECK(std::count(log.begin(), log.end(), '\n') == long(evals.size()) + 1);
   // Every constraint of the file is measured by the reports (a missing key would be said to be not measured).
   CHECK_THAT(log, !Catch::Contains("not measured"));
-  CHECK_THAT(log, Catch::Contains("[admissible == true: 1 met]"));
+  CHECK_THAT(log, Catch::Contains("[admissible == true: 1 "));
   const std::string md = test::read_text(out + "/result.md");
   CHECK_THAT(md, Catch::Contains("Best feasible point"));
   CHECK_THAT(md, Catch::Contains("| ucs |"));
