@@ -8,6 +8,7 @@ void register_group(Catalog& c);
 void register_remove_walls(Catalog& c);
 void register_carve(Catalog& c);
 void register_floaters(Catalog& c);
+void register_voronoi_grains(Catalog& c);
 
 void register_modifiers(Catalog& c) {
   register_bond_installer(c);
@@ -15,6 +16,7 @@ void register_modifiers(Catalog& c) {
   register_remove_walls(c);
   register_carve(c);
   register_floaters(c);
+  register_voronoi_grains(c);
 }
 
 }  // namespace rockdem

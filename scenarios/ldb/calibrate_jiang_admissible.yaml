@@ -1,0 +1,31 @@
+# Calibration of the admissible jiang_bond (laws/jiang_bond_admissible.yaml) to Lac du Bonnet granite, over five
+# seeds, with the constraints of a sound bonded specimen. The free keys are the bond's tensile strength, its
+# stiffness, kn/ks, and the share of touching pairs left unbonded at installation (interlocking option (c) of
+# the README); rolling_factor stays at its physical bound, 1 (R_r = M_p), where the first trials put it.
+# Points whose set breaks a physical bound are refused by the runs and count as infeasible.
+#   rockdem calibrate scenarios/ldb/calibrate_jiang_admissible.yaml --jobs 2
+calibrate: ldb_calibrate_jiang_admissible
+description: admissible jiang_bond against the Lac du Bonnet suite
+suite: suite.yaml
+seeds: 5
+set: [law=jiang_bond_admissible]
+free:
+  - {key: contact_law.tensile_strength, lo: 40 MPa, hi: 300 MPa, log: true, start: 130 MPa}
+  - {key: vars.unbonded_fraction, lo: 0.0, hi: 0.45, start: 0.3}
+  - {key: contact_law.modulus, lo: 60 GPa, hi: 250 GPa, log: true, start: 140 GPa}
+  - {key: contact_law.stiffness_ratio, lo: 1.0, hi: 3.0, start: 1.5}
+figures:
+  - {figure: ucs, weight: 1}
+  - {figure: young_modulus, weight: 1}
+  - {figure: poisson_ratio, weight: 1}
+  - {figure: brazilian_strength, weight: 1}
+  - {figure: direct_tensile_strength, weight: 1}
+  - {figure: friction_angle, weight: 1}
+constraints:
+  - {figure: sigma_cd/ucs, min: 0.7}
+  - {figure: tangent_modulus_at_half_peak/initial_tangent_modulus, min: 0.85}
+  - {figure: broken_bond_fraction_at_half_peak, max: 0.02}
+  - {figure: admissible, equals: true}
+algorithm: cobyla
+max_evals: 18
+tolerance: 1.0e-3
