@@ -1,6 +1,8 @@
 #pragma once
-// Per-bond strength scatter: a factor with mean 1 that multiplies a bond's strengths, drawn when the bond is
-// made, from the run's seed (so the same scenario gives the same bonds). `none` draws nothing.
+// What is drawn per pair when bonds are made, from the run's seed (so the same scenario gives the same bonds):
+// whether the pair is bonded at all (`unbonded_fraction`, a property of the material: the share of grain
+// contacts without cement), and a strength factor with mean 1 that multiplies a bond's strengths (`none`
+// draws nothing).
 #include <cmath>
 #include <string>
 
@@ -13,11 +15,13 @@ struct StrengthScatter {
   enum Kind { none, normal, weibull } kind = none;
   double cv = 0;               // normal: coefficient of variation (sd / mean), truncated at zero
   double weibull_modulus = 0;  // weibull: shape m; scale chosen so the mean factor is 1
+  double unbonded_fraction = 0;  // share of the pairs a bond installer selects that stay unbonded
 
   static void add_params(ParamTable& t) {
     t.choice("strength_scatter", {"none", "normal", "weibull"}, "per-bond scatter of the strengths").def("none");
     t.number("scatter_cv", units::none, "normal: coefficient of variation of the strengths").def(0.0).min(0);
     t.number("weibull_modulus", units::none, "weibull: shape parameter m").def(5.0).above(0);
+    t.number("unbonded_fraction", units::none, "share of the touching pairs left unbonded at installation (frictional contacts), drawn per pair").def(0.0).min(0).below(1);
   }
   static StrengthScatter parse(const Params& p) {
     StrengthScatter s;
@@ -25,6 +29,7 @@ struct StrengthScatter {
     s.kind = k == "normal" ? normal : (k == "weibull" ? weibull : none);
     s.cv = p.num("scatter_cv");
     s.weibull_modulus = p.num("weibull_modulus");
+    s.unbonded_fraction = p.num("unbonded_fraction");
     if (s.kind == normal && s.cv <= 0) p.node("scatter_cv").fail("a normal scatter needs scatter_cv > 0");
     return s;
   }

@@ -321,7 +321,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
           };
           if (!inside(p.pos[i]) || !inside(p.pos[j])) continue;
         }
-        if (sel.unbonded_fraction > 0 && skip.uniform() < sel.unbonded_fraction) continue;
+        if (pp_.scatter.unbonded_fraction > 0 && skip.uniform() < pp_.scatter.unbonded_fraction) continue;
         const double factor = pp_.scatter.draw(rng);  // draws nothing without scatter
         Law::make_bond(state_[c], -gap, factor);
         ++made;

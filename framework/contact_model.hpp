@@ -81,9 +81,8 @@ struct BondEvent {
 // bit mask; 0 = any) and, optionally, both centres inside a rectangle.
 struct BondSelection {
   double gap = 0;
-  // Share of the selected pairs left unbonded, drawn per pair from its own stream (`unbonded_seed`) so the
-  // strength draws of the bonds that are made do not change with it.
-  double unbonded_fraction = 0;
+  // The stream of the law's `unbonded_fraction` draws, apart from the strength draws so that those of the
+  // bonds that are made do not change with it.
   uint64_t unbonded_seed = 0;
   uint64_t groups = 0;
   bool region = false;

@@ -23,9 +23,7 @@ class BondInstaller final : public Modifier {
     Random rng(seed_);
     size_t made = sim.contacts->install_bonds(sim.scene, sel_, rng);
     std::ostringstream os;
-    os << "bond_installer: " << made << " bonds (gap below " << sel_.gap << " m";
-    if (sel_.unbonded_fraction > 0) os << ", " << sel_.unbonded_fraction << " of the pairs left unbonded";
-    os << ")";
+    os << "bond_installer: " << made << " bonds (gap below " << sel_.gap << " m)";
     sim.log.line(os.str());
   }
   std::string describe() const override { return "bond installer"; }
@@ -41,7 +39,6 @@ void register_bond_installer(Catalog& c) {
   ParamTable t;
   t.number("gap", units::length, "bond pairs whose gap is below this (0: touching or overlapping pairs)").def(0.0).min(0);
   t.string_list("groups", "bond only pairs whose two particles are in one of these groups").optional();
-  t.number("unbonded_fraction", units::none, "share of the selected pairs left unbonded (frictional contacts), drawn per pair").def(0.0).min(0).below(1);
   add_region_params(t, "region: bond only pairs with both centres inside;");
   c.modifiers.add({"bond_installer", "bonds pairs within a gap tolerance, optionally inside a region", t,
                    [](const Params& p, const BuildContext& ctx) -> std::unique_ptr<Modifier> {
@@ -52,7 +49,6 @@ void register_bond_installer(Catalog& c) {
                      sel.gap = analysis::contact_tolerance(p.num("gap"));
                      if (p.has("groups"))
                        for (const auto& g : p.list("groups")) sel.groups |= ctx.group_bit(g, p.node("groups"));
-                     sel.unbonded_fraction = p.num("unbonded_fraction");
                      sel.unbonded_seed = ctx.seed * 1000003ull + 29;
                      if (const std::optional<Region> r = read_region(p)) {
                        sel.region = true;

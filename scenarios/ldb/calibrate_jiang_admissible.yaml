@@ -11,7 +11,7 @@ seeds: 5
 set: [law=jiang_bond_admissible]
 free:
   - {key: contact_law.tensile_strength, lo: 40 MPa, hi: 300 MPa, log: true, start: 130 MPa}
-  - {key: vars.unbonded_fraction, lo: 0.0, hi: 0.45, start: 0.3}
+  - {key: contact_law.unbonded_fraction, lo: 0.0, hi: 0.45, start: 0.3}
   - {key: contact_law.modulus, lo: 60 GPa, hi: 250 GPa, log: true, start: 140 GPa}
   - {key: contact_law.stiffness_ratio, lo: 1.0, hi: 3.0, start: 1.5}
 figures:

@@ -1,5 +1,5 @@
 // Interlocking options at installation: Voronoi grains (voronoi_grains) and pairs left unbonded
-// (bond_installer's unbonded_fraction).
+// (a bond law's unbonded_fraction, drawn by the bond installer).
 #include <catch2/catch.hpp>
 
 #include <bit>
@@ -12,9 +12,9 @@
 using namespace rockdem;
 
 namespace {
-Scenario grains_scenario(const std::string& extra, uint64_t seed = 1) {
+Scenario grains_scenario(const std::string& extra, uint64_t seed = 1, const std::string& law = "") {
   return Scenario::build(test::yaml("seed: " + std::to_string(seed) + R"(
-contact_law: {name: jiang_bond, kn: 1.0e7, tensile_strength: 1 MPa, compressive_strength: 40 MPa, shear_strength: 1 MPa}
+contact_law: {name: jiang_bond, kn: 1.0e7, tensile_strength: 1 MPa, compressive_strength: 40 MPa, shear_strength: 1 MPa)" + law + R"(}
 specimen: {packer: hex_lattice, columns: 40, rows: 40, radius: 1 mm}
 phases:
   - name: bond
@@ -75,8 +75,8 @@ TEST_CASE("grains: every disc in one colour, neighbouring grains apart, grains o
   CHECK(differ > p.size() / 4);
 }
 
-TEST_CASE("grains: unbonded_fraction leaves that share of the touching pairs unbonded", "[grains]") {
-  auto sc = grains_scenario(", unbonded_fraction: 0.3");
+TEST_CASE("grains: a law's unbonded_fraction leaves that share of the touching pairs unbonded", "[grains]") {
+  auto sc = grains_scenario("", 1, ", unbonded_fraction: 0.3");
   RunOptions opt;
   opt.quiet = true;
   RunResult r = sc.run(opt);
