@@ -1,26 +1,24 @@
-# jiang_bond with its log envelope, calibrated to Lac du Bonnet granite by a coordinate search over modulus,
-# stiffness ratio, strengths, rolling factor and residual friction on the suite's uniaxial, 20 MPa biaxial,
-# direct tension and Brazilian tests (discs r_min 0.6 mm), weighting each figure by its calibration band.
-# What it gives on the shipped specimens (r_min 0.6 mm, scenarios/ldb/suite.yaml, seed 1): E 69.6 GPa, ν 0.68,
-# UCS 214 MPa, σ_ci/UCS 0.50, Brazilian 8.6 MPa, direct tension 9.9 MPa, φ 51.7°, c 37.8 MPa, σc/σt 25.0
-# (Brazilian) and 21.7 (direct). In band: E, UCS, σ_ci/UCS, Brazilian, σc/σt. Out: ν and the direct tensile
-# strength (early lateral damage; see the README), φ (7° short). The UCS moves ±14 % with the seed.
-description: jiang_bond (log envelope) calibrated to Lac du Bonnet granite
+# jiang_bond for Lac du Bonnet granite inside every physical bound of its bonds (contact_laws/README.md §4).
+# Made by: rockdem calibrate scenarios/ldb/calibrate_jiang_admissible.yaml --jobs 2
+#   (COBYLA, 18 points, each the whole suite over seeds 1–5 on the 827-disc specimens, r_min 0.6 mm; best point
+#   eval 4, objective 26.5; the table is in scenarios/ldb/measured/calibrate_jiang_admissible/result.md).
+# Mean ± sd over the five seeds: E 77.1 ± 1.4 GPa, ν 0.32 ± 0.03, UCS 109 ± 7 MPa, Brazilian 11.2 ± 2.2 MPa,
+# direct tension 8.0 ± 2.1 MPa, φ 56.8 ± 2.7°, σ_cd/UCS 0.82. The UCS is half the granite's: no admissible point
+# of the search reached more than about 14 × its own direct tensile strength (the README says which bound binds).
+description: jiang_bond (log envelope, plastic rolling strength), physically admissible, calibrated to Lac du Bonnet granite
 contact_law:
-  # Outside the physical bounds of its bonds (contact_laws/README.md §4): kept to reproduce the earlier
-  # calibration, which bought its UCS with a moment strength no cement strip of these strengths can carry.
-  admissible: false
-  rolling_strength: shear_proportional   # R_r = ρ_r·B·R_s, the earlier form
   name: jiang_bond
-  modulus: 135 GPa              # kn = t·E
-  stiffness_ratio: 1.2          # kn / ks
-  width_factor: 1.0             # B = r̄
-  tensile_strength: 50 MPa      # R_t = σ_t·B·t
-  compressive_strength: 2011 MPa
-  shear_strength: 700 MPa       # peak of the envelope, R_s,max = τ·B·t
-  rolling_factor: 2.443         # R_r,max = ρ_r·B·R_s,max
+  modulus: 140 GPa              # kn = t·E_b: the bond's normal stiffness
+  stiffness_ratio: 2.0          # kn / ks
+  width_factor: 1.0             # B = r̄: the strip as wide as the bounds allow
+  tensile_strength: 215.1 MPa   # σ_t of the cementing strip (R_t = σ_t·B·t)
+  compressive_strength: 2000 MPa  # σ_c of the strip: crystalline grain contacts, not a weak cement
+  shear_strength: 300 MPa       # peak of the log envelope, inside the strip's Coulomb line (c = √(σ_c·σ_t)/2)
   envelope: log
-  friction: 1.2                 # residual friction after breakage
-  rolling_residual: 1.0
+  rolling_strength: plastic
+  rolling_factor: 1.0           # R_r = M_p(F_n): the strip plastifies across its width before it breaks (the bound)
+  friction: 1.0                 # residual friction after breakage, the top of the admissible range
+  rolling_residual: 3.0         # a broken bond keeps its width as a flat contact: |M| ≤ F_n·B/2 (the bound)
+  unbonded_fraction: 0.3        # 30 % of the touching grain pairs carry no cement (pre-existing micro-cracks)
   strength_scatter: normal
   scatter_cv: 0.2

@@ -1,6 +1,5 @@
-# jiang_bond inside every physical bound of its bonds (contact_laws/README.md §4): the starting set of
-# scenarios/ldb/calibrate_jiang_admissible.yaml, and until that calibration's result replaces it, a set chosen by
-# hand from the bounds (see the README's "What the admissible Jiang bond reaches").
+# jiang_bond inside every physical bound of its bonds (contact_laws/README.md §4), chosen by hand from the
+# bounds: the law file scenarios/ldb/calibrate_jiang_admissible.yaml starts from (its result is jiang_bond.yaml).
 description: jiang_bond, physically admissible (log envelope, plastic rolling strength)
 contact_law:
   name: jiang_bond
