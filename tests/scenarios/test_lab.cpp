@@ -34,8 +34,11 @@ YAML::Node run_test(const std::string& scenario, const std::string& name, const 
 TEST_CASE("grip: the modulus in direct tension equals the modulus in compression of the same specimen", "[e2e][lab]") {
   // jiang_bond's bonds are the same linear springs in tension and compression, so before any break the two tests
   // measure one elastic body: this checks the grips' stress (force over width) and strain (the free length
-  // between the bands) against the platens'. Strong bonds keep the elastic window free of breaks.
-  const std::string strong = " --set contact_law.tensile_strength=500MPa --set contact_law.shear_strength=2GPa";
+  // between the bands) against the platens'. Strong bonds keep the elastic window free of breaks: a check of the
+  // boundaries, not a rock, so the set is run outside its physical bounds (admissible: false); every pair is
+  // bonded, or the unbonded ones would carry compression only.
+  const std::string strong = " --set contact_law.tensile_strength=500MPa --set contact_law.shear_strength=2GPa"
+                             " --set contact_law.admissible=false --set contact_law.unbonded_fraction=0";
   const YAML::Node c = run_test("uniaxial.yaml", "grip_compression", strong);
   const YAML::Node t = run_test("tension.yaml", "grip_tension", strong);
   CHECK(t["test"].as<std::string>() == "direct_tension");
@@ -185,10 +188,13 @@ struct Band {
 // change moved them (from the specimen settled at 1 MPa with its floaters, r_min 0.8 mm): jiang_bond E 52.0 →
 // 61.2 GPa, UCS 193 → 226 MPa, direct tension 9.85 → 8.96 MPa, Brazilian 29.5 → 22.6 MPa, φ 56.2 → 57.5°;
 // parallel_bond E 67.8 → 74.8 GPa, ν 0.250 → 0.243, UCS 215 → 215 MPa, direct tension 61.8 → 68.1 MPa,
-// Brazilian 38.3 → 28.1 MPa, φ 30.8 → 40.9°.
-const std::vector<Band> JIANG_BANDS = {{"young_modulus", 61.2e9, 0.20},      {"ucs", 226e6, 0.20},
-                                       {"direct_tensile_strength", 8.96e6, 0.20}, {"brazilian_strength", 22.6e6, 0.30},
-                                       {"friction_angle", 57.5, 6.0}};
+// Brazilian 38.3 → 28.1 MPa, φ 30.8 → 40.9°. The admissible jiang_bond set (laws/jiang_bond.yaml, from
+// calibrate_jiang_admissible.yaml) replaced the earlier one: E 74.3 GPa, UCS 113 MPa, direct tension 7.22 MPa,
+// Brazilian 19.6 MPa, φ 58.7° on this specimen (rockdem compare suite.yaml --laws jiang_bond,parallel_bond
+// --set vars.r_min=0.8mm --set vars.r_max=1.328mm).
+const std::vector<Band> JIANG_BANDS = {{"young_modulus", 74.3e9, 0.20},      {"ucs", 113e6, 0.20},
+                                       {"direct_tensile_strength", 7.22e6, 0.30}, {"brazilian_strength", 19.6e6, 0.30},
+                                       {"friction_angle", 58.7, 6.0}};
 const std::vector<Band> PB_BANDS = {{"young_modulus", 74.8e9, 0.15},       {"poisson_ratio", 0.243, 0.15}, {"ucs", 215e6, 0.20},
                                     {"direct_tensile_strength", 68.1e6, 0.20}, {"brazilian_strength", 28.1e6, 0.30},
                                     {"friction_angle", 40.9, 6.0}};
