@@ -1,7 +1,9 @@
 # jiang_bond for Lac du Bonnet granite inside every physical bound of its bonds (contact_laws/README.md §4).
 # Made by: rockdem calibrate scenarios/ldb/calibrate_jiang_admissible.yaml --jobs 2
 #   (COBYLA, 18 points, each the whole suite over seeds 1–5 on the 827-disc specimens, r_min 0.6 mm; best point
-#   eval 4, objective 26.5; the table is in scenarios/ldb/measured/calibrate_jiang_admissible/result.md).
+#   eval 4, objective 26.5; the table is in scenarios/ldb/measured/calibrate_jiang_admissible/result.md, where
+#   the unbonded share is still named vars.unbonded_fraction, a scenario var when the search ran; it has since
+#   become the law key below, drawn the same way).
 # Mean ± sd over the five seeds: E 77.1 ± 1.4 GPa, ν 0.32 ± 0.03, UCS 109 ± 7 MPa, Brazilian 11.2 ± 2.2 MPa,
 # direct tension 8.0 ± 2.1 MPa, φ 56.8 ± 2.7°, σ_cd/UCS 0.82. The UCS is half the granite's: no admissible point
 # of the search reached more than about 14 × its own direct tensile strength (the README says which bound binds).
