@@ -4,8 +4,9 @@
 #   eval 4, objective 26.5; the table is in scenarios/ldb/measured/calibrate_jiang_admissible/result.md, where
 #   the unbonded share is still named vars.unbonded_fraction, a scenario var when the search ran; it has since
 #   become the law key below, drawn the same way).
-# Mean ± sd over the five seeds: E 77.1 ± 1.4 GPa, ν 0.32 ± 0.03, UCS 109 ± 7 MPa, Brazilian 11.2 ± 2.2 MPa,
-# direct tension 8.0 ± 2.1 MPa, φ 56.8 ± 2.7°, σ_cd/UCS 0.82. The UCS is half the granite's: no admissible point
+# This file (σ_t rounded to 215.1 MPa), mean ± sd over seeds 1–5: E 76.8 ± 1.5 GPa, ν 0.32 ± 0.02, UCS 103 ± 5 MPa,
+# Brazilian 11.2 ± 2.2 MPa, direct tension 8.0 ± 2.1 MPa, φ 55.9 ± 2.0°, σ_cd/UCS 0.85 (the search's own point:
+# UCS 109 ± 7 MPa). The UCS is half the granite's: no admissible point
 # of the search reached more than about 14 × its own direct tensile strength (the README says which bound binds).
 description: jiang_bond (log envelope, plastic rolling strength), physically admissible, calibrated to Lac du Bonnet granite
 contact_law:
