@@ -17,10 +17,12 @@ struct Envelope {
   double tan_phi = 0;   // mohr_coulomb: bond friction angle
   double peak = 0.3;    // teardrop: χ of the peak
   double exponent = 0;  // teardrop: b = (1 − peak)/peak, set by set_peak
+  double scale = 0;     // teardrop: 1/(χ_p·(1 − χ_p)^b), once per law rather than per contact and step
 
   void set_peak(double chi_peak) {
     peak = chi_peak;
     exponent = (1 - chi_peak) / chi_peak;
+    scale = 1 / (chi_peak * std::pow(1 - chi_peak, exponent));
   }
 
   // g(χ) = e·χ·ln(1/χ), χ = (F_n + R_t)/(R_c + R_t): zero at F_n = −R_t and at F_n = R_c, peak 1 at χ = 1/e.
@@ -32,7 +34,7 @@ struct Envelope {
   // χ_p, zero at crushing.
   double teardrop_shape(double chi) const {
     if (chi <= 0 || chi >= 1) return 0;
-    return chi * std::pow(1 - chi, exponent) / (peak * std::pow(1 - peak, exponent));
+    return scale * chi * std::pow(1 - chi, exponent);
   }
 
   // Shear strength for normal force fn (compression positive). rs: the peak (log, teardrop), the strength

@@ -74,7 +74,7 @@ class VoronoiGrains final : public Modifier {
       cell_of(seeds[s], cx, cy);
       bucket[size_t(cy) * nx + cx].push_back(int(s));
     }
-    grain_.assign(n, 0);
+    std::vector<int> grain(n, 0);
     for (size_t i = 0; i < n; ++i) {
       int cx, cy;
       cell_of(p.pos[i], cx, cy);
@@ -93,7 +93,7 @@ class VoronoiGrains final : public Modifier {
         // Every seed in a farther ring is at least ring·h away.
         if (found >= 0 && std::sqrt(best) <= ring * h) break;
       }
-      grain_[i] = found;
+      grain[i] = found;
     }
     // Grains touch where two of their discs are in contact (within the bond installer's default tolerance).
     std::vector<Vec2> pos(p.pos.begin(), p.pos.end());
@@ -103,7 +103,7 @@ class VoronoiGrains final : public Modifier {
     for (const auto& c : analysis::find_contacts(pos, radius, {}, analysis::contact_tolerance(0.01 * h))) {
       if (c.j < 0) continue;
       ++contacts;
-      const int a = grain_[c.i], b = grain_[size_t(c.j)];
+      const int a = grain[c.i], b = grain[size_t(c.j)];
       if (a != b) touching.push_back({std::min(a, b), std::max(a, b)}), ++boundary_contacts;
     }
     std::sort(touching.begin(), touching.end());
@@ -113,7 +113,7 @@ class VoronoiGrains final : public Modifier {
     if (used > int(bits_.size()))
       throw SimulationError("voronoi_grains: the grains need " + std::to_string(used) + " colours and only " +
                      std::to_string(bits_.size()) + " are allowed (raise `colours`)");
-    for (size_t i = 0; i < n; ++i) p.groups[i] |= bits_[size_t(colour[size_t(grain_[i])])];
+    for (size_t i = 0; i < n; ++i) p.groups[i] |= bits_[size_t(colour[size_t(grain[i])])];
     ++sim.scene.groups_version;
     std::ostringstream os;
     os << "voronoi_grains: " << cells << " grains of mean size " << size_ << " m, " << used << " colours (" << prefix_
@@ -127,7 +127,6 @@ class VoronoiGrains final : public Modifier {
   std::vector<uint64_t> bits_;
   std::string prefix_;
   uint64_t seed_;
-  std::vector<int> grain_;
 };
 
 }  // namespace

@@ -83,16 +83,12 @@ Args parse_args(int argc, char** argv) {
     else if (s == "--jobs") a.jobs = count("--jobs");
     else if (s == "--threads") a.threads = count("--threads");
     else if (s == "--lua-instructions") lua::set_scenario_instructions(uint64_t(count("--lua-instructions")));
-    else if (s == "--laws") {
-      std::string v = value("--laws"), item;
-      std::istringstream in(v);
-      while (std::getline(in, item, ','))
-        if (!item.empty()) a.laws.push_back(item);
-    } else if (s == "--free" || s == "--seeds") {
+    else if (s == "--laws" || s == "--free" || s == "--seeds") {
       std::string v = value(s.c_str()), item;
       std::istringstream in(v);
+      auto& list = s == "--laws" ? a.laws : (s == "--free" ? a.free : a.seeds);
       while (std::getline(in, item, ','))
-        if (!item.empty()) (s == "--free" ? a.free : a.seeds).push_back(item);
+        if (!item.empty()) list.push_back(item);
     } else if (s == "--targets") a.targets = value("--targets");
     else if (s == "--max-evals") a.max_evals = count("--max-evals");
     else if (s == "--resume") a.resume = true;
