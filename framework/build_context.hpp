@@ -50,6 +50,8 @@ struct BuildContext {
   std::shared_ptr<std::map<std::string, ConfigNode>> group_first_use = std::make_shared<std::map<std::string, ConfigNode>>();
   std::shared_ptr<std::vector<std::string>> groups_filled = std::make_shared<std::vector<std::string>>();
   uint64_t group_bit(const std::string& name, const ConfigNode& where) const;
+  // Names of the closed flaws the scenario's flaw modifiers cut, which group_contact_law blocks may name.
+  std::shared_ptr<std::vector<std::string>> closed_flaws = std::make_shared<std::vector<std::string>>();
   // Folder where specimens built by other scenarios are kept and reused (set when the run starts).
   std::shared_ptr<std::string> specimen_cache = std::make_shared<std::string>();
   const SpecimenBuilder* specimens = nullptr;

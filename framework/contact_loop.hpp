@@ -38,7 +38,13 @@ class ContactForces final : public ContactModel, public ContactProbe {
 
   void set_group_params(uint64_t mask, const rockdem::Params& block, double thickness) override {
     param_sets_.push_back(Law::parse(block, thickness));
-    group_masks_.push_back(mask);
+    pair_rules_.push_back({mask, {}});
+    pair_sets_version_ = ~uint64_t(0);
+  }
+
+  void set_flaw_params(const std::vector<std::string>& flaws, const rockdem::Params& block, double thickness) override {
+    param_sets_.push_back(Law::parse(block, thickness));
+    pair_rules_.push_back({0, flaws});
     pair_sets_version_ = ~uint64_t(0);
   }
 
@@ -56,7 +62,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
 
   void compute(Scene& scene, int threads) override {
     pair_steps_ += pairs_.size();
-    if (!group_masks_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene.particles, scene.groups_version);
+    if (!pair_rules_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene);
     if (threads > 1 && threads < 255 && pairs_.size() > 1024)
       particle_forces_parallel(scene.particles, scene.dt, threads);
     else
@@ -74,7 +80,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
     const size_t nc = pairs_.size();
     // A local copy: the compiler can keep the parameters in registers, as nothing written here aliases them.
     const typename Law::Params base = pp_;
-    const bool grouped = !group_masks_.empty();
+    const bool grouped = !pair_rules_.empty();
     for (size_t c = 0; c < nc; ++c) {
       const uint32_t i = fi[c], j = fj[c];
       Vec2 fj_vec;
@@ -122,7 +128,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
     double* torque = p.torque.data();
     const uint8_t* owner = owner_.data();
     const typename Law::Params base = pp_;
-    const bool grouped = !group_masks_.empty();
+    const bool grouped = !pair_rules_.empty();
 #pragma omp parallel num_threads(threads)
     {
 #pragma omp for schedule(static, 1)
@@ -161,17 +167,29 @@ class ContactForces final : public ContactModel, public ContactProbe {
       }
   }
 
-  // Parameters of particle–particle contact c: the law's, or a group's (both particles in it; last wins).
+  // Parameters of particle–particle contact c: the law's, or a rule's (last wins): a group's when both
+  // particles are in it, a closed flaw's when the line between the centres crosses it.
   const typename Law::Params& params_of(size_t c) const {
-    return group_masks_.empty() ? pp_ : (pair_set_[c] ? param_sets_[pair_set_[c] - 1] : pp_);
+    return pair_rules_.empty() ? pp_ : (pair_set_[c] ? param_sets_[pair_set_[c] - 1] : pp_);
   }
-  void assign_pair_sets(const Particles& p, uint64_t version) const {
+  void assign_pair_sets(const Scene& scene) const {
+    const Particles& p = scene.particles;
     pair_set_.assign(pairs_.size(), 0);
-    for (size_t c = 0; c < pairs_.size(); ++c)
-      for (size_t g = 0; g < group_masks_.size(); ++g)
-        if ((p.groups[pairs_.first[c]] & group_masks_[g]) && (p.groups[pairs_.second[c]] & group_masks_[g]))
-          pair_set_[c] = uint8_t(g + 1);
-    pair_sets_version_ = version;
+    std::vector<std::vector<const Flaw*>> flaws_of(pair_rules_.size());
+    for (size_t g = 0; g < pair_rules_.size(); ++g)
+      for (const Flaw& f : scene.flaws)
+        if (f.closed && std::find(pair_rules_[g].flaws.begin(), pair_rules_[g].flaws.end(), f.name) != pair_rules_[g].flaws.end())
+          flaws_of[g].push_back(&f);
+    for (size_t c = 0; c < pairs_.size(); ++c) {
+      const uint32_t i = pairs_.first[c], j = pairs_.second[c];
+      for (size_t g = 0; g < pair_rules_.size(); ++g) {
+        const PairRule& r = pair_rules_[g];
+        bool applies = r.mask && (p.groups[i] & r.mask) && (p.groups[j] & r.mask);
+        for (const Flaw* f : flaws_of[g]) applies = applies || f->crosses(p.pos[i], p.pos[j]);
+        if (applies) pair_set_[c] = uint8_t(g + 1);
+      }
+    }
+    pair_sets_version_ = scene.groups_version;
   }
 
   // Per-wall parameters, resolved by name once the walls exist (the last override naming a wall wins).
@@ -219,7 +237,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
 
   ContactSums sums(const Scene& scene) const override {
     if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
-    if (!group_masks_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene.particles, scene.groups_version);
+    if (!pair_rules_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene);
     const Particles& p = scene.particles;
     ContactSums out;
     auto add = [&](const Vec2& branch, const Vec2& f) {  // branch from a particle centre to the contact point
@@ -266,7 +284,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
 
   double critical_timestep(const Scene& scene) const override {
     if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
-    if (!group_masks_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene.particles, scene.groups_version);
+    if (!pair_rules_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene);
     const Particles& p = scene.particles;
     const size_t n = p.size();
     std::vector<double> kt(n, 0.0), kr(n, 0.0);
@@ -322,6 +340,10 @@ class ContactForces final : public ContactModel, public ContactProbe {
           if (!inside(p.pos[i]) || !inside(p.pos[j])) continue;
         }
         if (pp_.scatter.unbonded_fraction > 0 && skip.uniform() < pp_.scatter.unbonded_fraction) continue;
+        // A closed flaw is a surface of no cohesion: nothing bonds across it. Tested after the draw, so that
+        // the other pairs draw as they would without the flaw.
+        if (std::any_of(scene.flaws.begin(), scene.flaws.end(), [&](const Flaw& f) { return f.closed && f.crosses(p.pos[i], p.pos[j]); }))
+          continue;
         const double factor = pp_.scatter.draw(rng);  // draws nothing without scatter
         Law::make_bond(state_[c], -gap, factor);
         ++made;
@@ -347,6 +369,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
     return {state_[c].fn, state_[c].fs, Law::moment_of(state_[c])};
   }
   int pair_status(size_t c) const override { return Law::status_of(state_[c]); }
+  std::pair<uint32_t, uint32_t> pair_particles(size_t c) const override { return {pairs_.first[c], pairs_.second[c]}; }
   double pair_normal_stiffness(const Scene& scene, size_t c) const override {
     return Law::max_normal_stiffness(pp_, scene.particles.radius[pairs_.first[c]], scene.particles.radius[pairs_.second[c]]);
   }
@@ -454,8 +477,12 @@ class ContactForces final : public ContactModel, public ContactProbe {
   std::vector<std::pair<std::vector<std::string>, typename Law::Params>> wall_overrides_;
   mutable std::vector<typename Law::Params> pw_of_wall_;  // a cache of wall_overrides_ by wall index
   std::vector<typename Law::Params> param_sets_;         // group overrides, in order
-  std::vector<uint64_t> group_masks_;
-  mutable std::vector<uint8_t> pair_set_;                // per pair: 0 the law's, k the k-th group's
+  struct PairRule {
+    uint64_t mask;                    // both particles in one of these groups, or
+    std::vector<std::string> flaws;   // the pair lies across one of these closed flaws
+  };
+  std::vector<PairRule> pair_rules_;
+  mutable std::vector<uint8_t> pair_set_;                // per pair: 0 the law's, k the k-th rule's
   mutable uint64_t pair_sets_version_ = ~uint64_t(0);
   PairList pairs_, wall_pairs_;
   std::vector<State> state_, wall_state_;

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "framework/break_modes.hpp"
@@ -100,6 +101,7 @@ class ContactProbe {
   virtual size_t pair_count() const = 0;
   virtual ContactForce pair_force(size_t c) const = 0;
   virtual int pair_status(size_t c) const = 0;
+  virtual std::pair<uint32_t, uint32_t> pair_particles(size_t c) const = 0;
   virtual double pair_normal_stiffness(const Scene& scene, size_t c) const = 0;
 };
 
@@ -137,6 +139,8 @@ class ContactModel {
   virtual void set_wall_params(const std::vector<std::string>& walls, const Params& block, double thickness) = 0;
   // Parameters for particle–particle contacts whose two particles are both in one of the groups of `mask`.
   virtual void set_group_params(uint64_t mask, const Params& block, double thickness) = 0;
+  // Parameters for the particle–particle contacts that lie across one of the named closed flaws.
+  virtual void set_flaw_params(const std::vector<std::string>& flaws, const Params& block, double thickness) = 0;
 
   // Read access to single contacts, for tests and the two-particle contact test (not for the step loop).
   virtual const ContactProbe& probe() const = 0;

@@ -237,6 +237,19 @@ void save_state(const std::string& path, const Simulation& sim, const std::map<s
       f.write("walls/inward_normal", inward.data(), s.walls.size(), 2);
       f.write("walls/velocity", vel.data(), s.walls.size(), 2);
       f.write("walls/force", force.data(), s.walls.size(), 2);
+      if (!s.flaws.empty()) {
+        // The flaws: the crack analysis of a resumed run and of a loaded specimen needs their geometry.
+        std::vector<std::string> flaw_names;
+        std::vector<double> geometry;
+        for (const Flaw& fl : s.flaws) {
+          flaw_names.push_back(fl.name);
+          geometry.insert(geometry.end(), {fl.centre.x(), fl.centre.y(), fl.length, fl.aperture, fl.angle, fl.closed ? 1.0 : 0.0});
+        }
+        f.group("flaws");
+        f.attr("flaws", "names", join(flaw_names));
+        f.attr("flaws", "columns", std::string("centre_x centre_y length aperture angle closed"));
+        f.write("flaws/geometry", geometry.data(), s.flaws.size(), 6);
+      }
       {
         // Bond breaks, one row each (events.csv holds the same table).
         const auto& ev = sim.events;
@@ -350,6 +363,16 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
       wall.inward = Vec2(inward[2 * w], inward[2 * w + 1]);
       wall.velocity = Vec2(vel[2 * w], vel[2 * w + 1]);
       wall.force = Vec2(force[2 * w], force[2 * w + 1]);
+    }
+    s.flaws.clear();
+    if (f.exists("flaws")) {
+      auto flaw_names = split(f.attr_string("flaws", "names"));
+      auto geometry = f.read<double>("flaws/geometry");
+      if (geometry.size() != 6 * flaw_names.size()) throw H5Error("flaws are inconsistent");
+      for (size_t k = 0; k < flaw_names.size(); ++k) {
+        const double* g = &geometry[6 * k];
+        s.flaws.push_back({flaw_names[k], Vec2(g[0], g[1]), g[2], g[3], g[4], g[5] != 0});
+      }
     }
     sim.events.clear();
     if (f.exists("events")) {

@@ -96,14 +96,22 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
   // the report carries the bounds it breaks. Walls are never bonded, so only particle and group sets count.
   std::vector<Violation> inadmissible = check_admissible(law.info, pp, sc.ctx_.thickness, "contact_law");
   for (const auto& [names, block] : per_wall) sim->contacts->set_wall_params(names, block, sc.ctx_.thickness);
+  std::vector<std::pair<std::string, ConfigNode>> flaw_uses;  // closed flaws a group_contact_law block names
   if (root.has("group_contact_law")) {
     ConfigNode gl = root.child("group_contact_law");
     ParamTable t = inheriting(law_node);
-    t.string_list("groups", "the groups (both particles in one of them)");
+    t.string_list("groups", "the groups (both particles in one of them)").optional();
+    t.string_list("flaws", "the closed flaws (the contacts across one of them)").optional();
     for (size_t k = 0; k < gl.size(); ++k) {
       Params block = t.read(gl.at(k));
+      if (block.has("groups") == block.has("flaws")) block.block().fail("give either groups or flaws");
       for (Violation& v : check_admissible(law.info, block, sc.ctx_.thickness, "group_contact_law[" + std::to_string(k) + "]"))
         inadmissible.push_back(std::move(v));
+      if (block.has("flaws")) {
+        for (const auto& f : block.list("flaws")) flaw_uses.emplace_back(f, block.node("flaws"));
+        sim->contacts->set_flaw_params(block.list("flaws"), block, sc.ctx_.thickness);
+        continue;
+      }
       uint64_t mask = 0;
       for (const auto& g : block.list("groups")) mask |= sc.ctx_.group_bit(g, block.node("groups"));
       sim->contacts->set_group_params(mask, block, sc.ctx_.thickness);
@@ -231,6 +239,9 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
     }
     if (!found) rec_node.at(k).child("phase").fail("no phase named '" + want + "', expected one of: " + names);
   }
+  for (const auto& [name, where] : flaw_uses)
+    if (std::find(sc.ctx_.closed_flaws->begin(), sc.ctx_.closed_flaws->end(), name) == sc.ctx_.closed_flaws->end())
+      where.fail("no closed flaw is named '" + name + "': add a flaw modifier (kind: flaw, name: " + name + ", closed: true) to a phase");
   for (const auto& [name, where] : *sc.ctx_.group_first_use)
     if (std::find(sc.ctx_.groups_filled->begin(), sc.ctx_.groups_filled->end(), name) == sc.ctx_.groups_filled->end())
       where.fail("group '" + name + "' is never filled: add a group modifier (kind: group, name: " + name + ") to an earlier phase");

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/flaw.hpp"
 #include "framework/particles.hpp"
 #include "framework/walls.hpp"
 
@@ -14,7 +15,8 @@ struct Scene {
   std::vector<Wall> walls;
   BoundaryBox box;
   std::vector<std::string> group_names;  // bit g of Particles::groups is group_names[g]
-  uint64_t groups_version = 0;           // bumped whenever group membership changes
+  uint64_t groups_version = 0;           // bumped whenever group membership or the flaws change
+  std::vector<Flaw> flaws;               // in the order the flaw modifiers cut them
   double thickness = 1.0;  // out-of-plane thickness t, m
   double time = 0;
   uint64_t step = 0;

@@ -10,21 +10,13 @@
 #include <vector>
 
 #include "framework/break_modes.hpp"
+#include "framework/flaw.hpp"
 #include "framework/vec.hpp"
 
 namespace rockdem::analysis {
 
-// A straight flaw: a slot of `length` and `aperture` centred at `centre`, inclined `angle` (rad) from +x.
-struct FlawLine {
-  std::string name;
-  Vec2 centre = Vec2::Zero();
-  double length = 0, aperture = 0, angle = 0;
-  bool closed = false;
-  Vec2 direction() const;  // unit vector along the flaw, at `angle`
-  Vec2 tip(int k) const;   // k = 0: centre − direction·length/2; k = 1: centre + direction·length/2
-  // Distance from x to the flaw's outline (the slot's boundary; 0 inside the slot).
-  double distance(const Vec2& x) const;
-};
+// The flaws as the scene holds them (framework/flaw.hpp): one geometry for the cutter, the bonds and the analysis.
+using FlawLine = Flaw;
 
 // One broken bond, as the break log holds it, with the axial stress of the specimen when it broke.
 struct MicroCrack {
@@ -34,11 +26,13 @@ struct MicroCrack {
   Vec2 point = Vec2::Zero(), normal = Vec2::Zero();
   BreakMode mode = BreakMode::none;
   double size = 0;  // its length along the crack (m): the bond's width
+  double normal_force = 0;  // N, compression positive, when it broke
 };
 
-// Tensile (opening) breaks: `tension`, and `rolling` (a bending failure opens the bond from one edge).
-// Shear breaks: `shear`, `combined` and `compression` (crushing fails in shear).
-bool is_tensile(BreakMode m);
+// Tensile (opening) micro-cracks: `tension`; `rolling` (a bending failure opens the bond from one edge); and
+// `shear` or `combined` under a net tensile normal force (the bond opens as it fails: a mixed-mode opening,
+// which the Jiang envelope logs as shear near −R_t). Shear micro-cracks: the rest, and `compression`.
+bool is_tensile(const MicroCrack& m);
 
 struct CrackOptions {
   double link_distance = 0;    // micro-cracks whose points are closer than this also link (m); a shared disc always does

@@ -48,6 +48,20 @@ inline constexpr const char* bonds_at_start = "bonds_at_start";
 inline constexpr const char* flags = "flags";  // array of strings: "second_peak", "zero_width_stage"
 inline constexpr const char* second_peak_dip_stress = "second_peak_dip_stress";  // where the tangent first dipped
 
+// Cracks (every test): macro-cracks from the bond breaks, the flaws and their coalescence, the fragments.
+inline constexpr const char* flaws = "flaws";            // [{name, closed, centre_x, centre_y, length, aperture, angle_deg}]
+inline constexpr const char* flaw_pairs = "flaw_pairs";  // [{flaws, ligament, bridging_angle_deg, overlap, spacing}]
+inline constexpr const char* macro_cracks = "macro_cracks";
+inline constexpr const char* micro_crack_clusters = "micro_crack_clusters";
+inline constexpr const char* crack_types = "crack_types";  // {type: count}
+inline constexpr const char* first_crack_stress = "first_crack_stress";  // at a flaw, when there are flaws
+inline constexpr const char* first_crack_type = "first_crack_type";
+inline constexpr const char* first_crack_id = "first_crack_id";
+inline constexpr const char* coalescence_stress = "coalescence_stress";  // two flaws or more; null: none
+inline constexpr const char* coalescence_category = "coalescence_category";
+inline constexpr const char* fragments = "fragments";
+inline constexpr const char* largest_fragment_share = "largest_fragment_share";  // of the specimen's disc area
+
 // Tension and Brazilian.
 inline constexpr const char* tensile_strength = "tensile_strength";
 inline constexpr const char* peak_load = "peak_load";

@@ -9,6 +9,7 @@ void register_remove_walls(Catalog& c);
 void register_carve(Catalog& c);
 void register_floaters(Catalog& c);
 void register_voronoi_grains(Catalog& c);
+void register_flaw(Catalog& c);
 
 void register_modifiers(Catalog& c) {
   register_bond_installer(c);
@@ -17,6 +18,7 @@ void register_modifiers(Catalog& c) {
   register_carve(c);
   register_floaters(c);
   register_voronoi_grains(c);
+  register_flaw(c);
 }
 
 }  // namespace rockdem

@@ -14,6 +14,7 @@
 #include "components/analysis/moduli.hpp"
 #include "components/analysis/report_keys.hpp"
 #include "components/recorders/admissibility_section.hpp"
+#include "components/recorders/crack_section.hpp"
 #include "framework/csv.hpp"
 #include "framework/file_io.hpp"
 #include "framework/json.hpp"
@@ -31,8 +32,8 @@ enum class Test { compression, tension, brazilian };
 
 class Report final : public Recorder {
  public:
-  Report(std::string phase, Test test, uint64_t every, double lo, double hi)
-      : phase_(std::move(phase)), test_(test), every_(every), lo_(lo), hi_(hi) {}
+  Report(std::string phase, Test test, uint64_t every, double lo, double hi, CrackSettings cracks)
+      : phase_(std::move(phase)), test_(test), every_(every), lo_(lo), hi_(hi), cracks_(cracks) {}
   uint64_t interval() const override { return every_; }
   // The analysed points stream to curve.csv (whole once the run ends), so that a resumed run reads back the
   // points recorded before its checkpoint and analyses the whole curve.
@@ -156,6 +157,7 @@ class Report final : public Recorder {
       broken[break_modes[k].name] = by_mode[k];
       md << "| " << break_modes[k].name << " | " << by_mode[k] << " |\n";
     }
+    crack_section(json, md, sim, {first_event_, &time_, &curve_.axial_stress, mean_diameter_, dir_}, cracks_);
     write_json(dir_ + "/report.json", json);
     write_whole(dir_ + "/report.md", md.str());
   }
@@ -409,7 +411,9 @@ class Report final : public Recorder {
   Test test_;
   std::string dir_, law_, hash_;
   uint64_t every_;
-  double lo_, hi_, confining_ = 0, diameter_ = 0, thickness_ = 1, centre_x_ = 0, centre_y_ = 0;
+  double lo_, hi_;
+  CrackSettings cracks_;
+  double confining_ = 0, diameter_ = 0, thickness_ = 1, centre_x_ = 0, centre_y_ = 0;
   size_t first_event_ = 0, particles_ = 0, bonds_at_start_ = 0, interior_count_ = 0;
   analysis::Curve curve_;
   std::vector<double> platen_ratio_, platen_force_, time_, energy_ratio_;
@@ -427,12 +431,19 @@ void register_report(Catalog& c) {
   t.integer("every", "steps between the points of the analysed curves").def(int64_t(50)).min(1);
   t.number("elastic_from", units::none, "E and ν are fitted from this fraction of the peak stress").def(0.3).min(0).below(1);
   t.number("elastic_to", units::none, "… to this fraction").def(0.5).above(0).max(1);
+  t.number("crack_link", units::none, "micro-cracks closer than this many mean disc diameters join one macro-crack (sharing a disc always does)").def(1.5).min(0);
+  t.number("crack_tip_radius", units::none, "a crack that starts within this many mean disc diameters of a flaw tip started at the tip").def(3.0).above(0);
+  t.integer("crack_min_size", "micro-cracks a macro-crack needs (smaller clusters are counted, not classified)").def(int64_t(5)).min(1);
   c.recorders.add({"report", "macro properties of a lab test: E, ν, peak/UCS, σ_cc, σ_ci, σ_cd, stages; tensile strength (direct, Brazilian); breaks", t,
                    [](const Params& p, const BuildContext&) -> std::unique_ptr<Recorder> {
                      if (p.num("elastic_from") >= p.num("elastic_to")) p.node("elastic_to").fail("must be above elastic_from");
                      const Test test = p.str("test") == "brazilian" ? Test::brazilian : p.str("test") == "direct_tension" ? Test::tension : Test::compression;
+                     CrackSettings cracks;
+                     cracks.link_diameters = p.num("crack_link");
+                     cracks.tip_radius_diameters = p.num("crack_tip_radius");
+                     cracks.min_size = size_t(p.integer("crack_min_size"));
                      return std::make_unique<Report>(p.str("phase"), test, uint64_t(p.integer("every")), p.num("elastic_from"),
-                                                     p.num("elastic_to"));
+                                                     p.num("elastic_to"), cracks);
                    }});
 }
 

@@ -15,6 +15,7 @@
 #include "framework/lua_sandbox.hpp"
 #include "framework/scenario.hpp"
 #include "framework/cli/suite.hpp"
+#include "framework/cli/sweep.hpp"
 #include "framework/cli/tradeoff.hpp"
 
 using namespace rockdem;
@@ -29,12 +30,13 @@ const char* usage =
     "  rockdem compare SCENARIO|SUITE --laws a,b[,c] [--out DIR] [--set ...] [--jobs N]   once per law, side by side\n"
     "  (--jobs N: tests at once, each in its own process; --specimen-cache DIR: where built specimens are kept)\n"
     "  rockdem check SCENARIO [--set key.path=value]...\n"
+    "  rockdem sweep FILE [--out DIR] [--set ...] [--jobs N]   a scenario over a table of values and seeds (a `sweep:` file); again: resumes\n"
     "  rockdem tradeoff FILE [--out DIR] [--set ...] [--jobs N]   speed against error of each setting (a `tradeoff:` file)\n"
     "  rockdem calibrate FILE [--out DIR] [--resume] [--jobs N] [--seeds N] [--max-evals N]   fit a suite to lab targets (a `calibrate:` file)\n"
     "  rockdem calibrate SUITE --targets FILE --free key=lo:hi[:log],... [--seeds N|a,b,..] [--jobs N] [--max-evals N]\n"
     "  rockdem resume RUN_FOLDER [--threads N] [--quiet]   continue a killed run from its checkpoint\n"
     "  rockdem contact TEST [--out DIR] [--set key.path=value]...   two-particle contact test\n"
-    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, suite, tradeoff, calibrate, contact_test\n"
+    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, suite, sweep, tradeoff, calibrate, contact_test\n"
     "  rockdem bench [SCENARIO] [--json] [--set key.path=value]... [--threads N]\n";
 
 struct Args {
@@ -141,6 +143,11 @@ int cmd_list(const std::string& kind) {
     }
   list("recorder", c.recorders, "kind");
   list("modifier", c.modifiers, "kind");
+  if (want("sweep")) {
+    print_table("sweep", "a sweep file (rockdem sweep FILE): a scenario over a table of values of its keys, and seeds", sweep_table());
+    print_table("sweep.axes", "one key swept: a list of values, or a range", sweep_axis_table());
+    print_table("sweep.plot", "a figure against an axis", sweep_plot_table());
+  }
   if (want("tradeoff")) {
     print_table("tradeoff", "a tradeoff file (rockdem tradeoff FILE): settings traded for speed, against a reference", tradeoff_table());
     print_table("tradeoff.variants", "one setting and the values tried", tradeoff_variant_table());
@@ -267,6 +274,7 @@ int cmd_compare(const Args& a) {
 int cmd_run(const Args& a) {
   if (a.scenario.empty()) bad_usage("run needs a scenario file");
   if (is_tradeoff_file(a.scenario)) bad_usage(a.scenario + " is a tradeoff file: run it with `rockdem tradeoff " + a.scenario + "`");
+  if (is_sweep_file(a.scenario)) bad_usage(a.scenario + " is a sweep file: run it with `rockdem sweep " + a.scenario + "`");
   if (is_calibrate_file(a.scenario)) bad_usage(a.scenario + " is a calibrate file: run it with `rockdem calibrate " + a.scenario + "`");
   if (is_suite_file(a.scenario)) {
     const std::string dir = run_suite(a.scenario, suite_options(a));
@@ -295,6 +303,7 @@ int main(int argc, char** argv) {
     if (a.command == "check") {
       if (a.scenario.empty()) bad_usage("check needs a scenario file");
       if (is_tradeoff_file(a.scenario)) check_tradeoff(a.scenario, a.sets);
+      else if (is_sweep_file(a.scenario)) check_sweep(a.scenario, a.sets);
       else if (is_calibrate_file(a.scenario)) check_calibrate(a.scenario, calibrate_options(a));
       else if (is_suite_file(a.scenario)) check_suite(a.scenario, a.sets);
       else Scenario::build(ConfigTree::load_file(a.scenario, a.sets, a.unsafe_lua), a.unsafe_lua);
@@ -317,6 +326,18 @@ int main(int argc, char** argv) {
     }
     if (a.command == "bench") return cmd_bench(a);
     if (a.command == "compare") return cmd_compare(a);
+    if (a.command == "sweep") {
+      if (a.scenario.empty() || !is_sweep_file(a.scenario)) bad_usage("sweep needs a sweep file (`sweep:` at the top)");
+      SweepOptions o;
+      o.out_dir = a.out;
+      o.sets = a.sets;
+      o.jobs = a.jobs;
+      o.quiet = a.quiet;
+      const std::string dir = run_sweep(a.scenario, o);
+      std::fprintf(stderr, "sweep folder: %s (sweep.md, sweep.csv, sweep.json%s)\n", dir.c_str(),
+                   std::filesystem::is_regular_file(dir + "/sweep.svg") ? ", sweep.svg" : "");
+      return 0;
+    }
     if (a.command == "tradeoff") {
       if (a.scenario.empty() || !is_tradeoff_file(a.scenario)) bad_usage("tradeoff needs a tradeoff file (`tradeoff:` at the top)");
       TradeoffOptions o;

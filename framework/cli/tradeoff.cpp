@@ -13,6 +13,7 @@
 
 #include "components/analysis/report_keys.hpp"
 #include "framework/cli/processes.hpp"
+#include "framework/cli/statistics.hpp"
 #include "framework/cli/suite.hpp"
 #include "framework/cli/suite_parts.hpp"
 #include "framework/config.hpp"
@@ -159,19 +160,6 @@ Json quasi_static_report(const std::string& dir, const Json& report) {
   return fs::is_regular_file(uniaxial) ? read_json(uniaxial) : Json();
 }
 
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? std::nan("") : s / double(v.size());
-}
-double stdev(const std::vector<double>& v) {
-  if (v.size() < 2) return 0;
-  const double m = mean(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / double(v.size() - 1));
-}
-
 std::string pct(double v) {
   if (!std::isfinite(v)) return "–";
   char buf[32];
@@ -255,7 +243,7 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
     std::vector<double> v;
     for (size_t k = 0; k < ns; ++k) v.push_back(json_number(outcomes[k].report, f.c_str()));
     ref_mean[f] = mean(v);
-    ref_scatter[f] = std::abs(stdev(v) / ref_mean[f]);
+    ref_scatter[f] = std::abs(sample_sd(v) / ref_mean[f]);
   }
 
   auto summarise = [&](const Variant& variant, const std::vector<Outcome>& o, size_t first) {
@@ -283,10 +271,10 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
       std::vector<double> e;
       for (size_t k = 0; k < ns; ++k)
         e.push_back((json_number(o[first + k].report, f.c_str()) - json_number(outcomes[k].report, f.c_str())) / std::abs(ref_mean[f]));
-      const double m = mean(e), se = stdev(e) / std::sqrt(double(ns));
+      const double m = mean(e), se = sample_sd(e) / std::sqrt(double(ns));
       row.error[f] = {m, se};
       row.max_error = std::max(row.max_error, std::isfinite(m) ? std::abs(m) : 1e300);
-      const double sd = stdev(e);
+      const double sd = sample_sd(e);
       row.seeds_to_resolve = std::max(row.seeds_to_resolve, std::ceil(4 * sd * sd / (s.tolerance * s.tolerance)));
       row.resolved = row.resolved && 2 * se <= s.tolerance;
     }

@@ -109,7 +109,7 @@ TEST_CASE("docs: the parameter pages are what rockdem list prints (regenerate wi
   auto body = [](const std::string& text) { return text.substr(text.find("\n### ") + 1); };
   CHECK(body(test::read_text(root + "/contact_laws/PARAMETERS.md")) == test::run_cli("list contact_law").output);
   std::string all;
-  for (const char* kind : {"scenario", "packer", "controller", "recorder", "modifier", "suite", "tradeoff", "calibrate", "contact_test"})
+  for (const char* kind : {"scenario", "packer", "controller", "recorder", "modifier", "suite", "sweep", "tradeoff", "calibrate", "contact_test"})
     all += test::run_cli(std::string("list ") + kind).output;
   CHECK(body(test::read_text(root + "/components/PARAMETERS.md")) == all);
 }

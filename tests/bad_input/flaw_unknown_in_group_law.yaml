@@ -1,0 +1,9 @@
+# expect: no closed flaw is named 'crack'
+seed: 1
+contact_law: {name: jiang_bond, modulus: 10 GPa, tensile_strength: 1 MPa, compressive_strength: 10 MPa, shear_strength: 2 MPa}
+group_contact_law: [{flaws: [crack], friction: 0.2}]
+specimen: {packer: hex_lattice, columns: 6, rows: 6, radius: 1 mm}
+phases:
+  - name: cut
+    modifiers: [{kind: flaw, name: f, length: 4 mm, closed: true}]
+    stop: {steps: 1}

@@ -1,0 +1,81 @@
+// `rockdem sweep`: a scenario over a table of values and seeds, each point in its own folder, resumable.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "framework/json.hpp"
+#include "support.hpp"
+
+using namespace rockdem;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string dir = std::string(ROCKDEM_TESTS_DIR) + "/sweep/";
+}
+
+TEST_CASE("sweep: every point at every seed, one table; run again, only the points not whole run", "[sweep][cli]") {
+  const std::string out = test::temp_dir("sweep_small");
+  auto r = test::run_cli("sweep " + dir + "small.yaml --jobs 2 --out " + out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Catch::Contains("4 points, 0 whole already, 4 to run"));
+  for (const char* f : {"sweep.md", "sweep.csv", "sweep.json", "sweep.svg"}) CHECK(fs::is_regular_file(out + "/" + f));
+  const Json j = read_json(out + "/sweep.json");
+  REQUIRE(j["points"].size() == 2);
+  // A stronger bond, a stronger specimen: the sweep really varied the key.
+  const double weak = j["points"][0]["ucs"]["mean"].get<double>(), strong = j["points"][1]["ucs"]["mean"].get<double>();
+  CHECK(j["points"][0]["contact_law.tensile_strength"] == "8 MPa");
+  CHECK(strong > 1.2 * weak);
+  CHECK(j["points"][0]["ucs"]["n"] == 2);
+  const std::string table = test::read_text(out + "/sweep.csv");
+
+  // The same sweep again: nothing to run, the same table.
+  auto again = test::run_cli("sweep " + dir + "small.yaml --out " + out);
+  CHECK(again.status == 0);
+  CHECK_THAT(again.output, Catch::Contains("4 whole already, 0 to run"));
+  CHECK(test::read_text(out + "/sweep.csv") == table);
+
+  // A point killed before it finished (no point.json) and one that failed: exactly those two run again, and
+  // the table comes out the same (same scenario and seed, same bytes).
+  fs::remove(out + "/points/p001-seed2/point.json");
+  test::write_text(out + "/points/p002-seed1/point.json", "{\"exit_code\": 1, \"sets\": []}");
+  auto resumed = test::run_cli("sweep " + dir + "small.yaml --out " + out);
+  INFO(resumed.output);
+  CHECK(resumed.status == 0);
+  CHECK_THAT(resumed.output, Catch::Contains("2 whole already, 2 to run"));
+  CHECK(test::read_text(out + "/sweep.csv") == table);
+}
+
+TEST_CASE("sweep: a point that fails is reported with its log, the others still tabled; exit status 1", "[sweep][cli]") {
+  const std::string out = test::temp_dir("sweep_fail");
+  // The second value lets the loading phase run at most 50 steps: it stops as a failure ("more than max_steps").
+  auto r = test::run_cli("sweep " + dir + "small.yaml --out " + out +
+                         " --set 'phases.1.stop={peak_drop: 0.3, axial_strain: 0.02, max_steps: 50}'");
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK_THAT(r.output, Catch::Contains("4 of 4 runs failed"));
+  const std::string md = test::read_text(out + "/sweep.md");
+  CHECK_THAT(md, Catch::Contains("Failed points"));
+  CHECK_THAT(md, Catch::Contains("/points/p001-seed1/log.txt"));
+}
+
+TEST_CASE("sweep: ranges, zip, and bad sweep files refused with file, line and key", "[sweep][cli][config]") {
+  auto ok = test::run_cli("check " + dir + "range_zip.yaml");
+  INFO(ok.output);
+  CHECK(ok.status == 0);
+  const std::string folder = test::temp_dir("sweep_bad");
+  fs::create_directories(folder);
+  const std::string bad = folder + "/bad.yaml";
+  auto refused = [&](const std::string& body, const std::string& expect) {
+    test::write_text(bad, "sweep: bad\nscenario: " + dir + "../tradeoff/small_uniaxial.yaml\n" + body);
+    auto r = test::run_cli("check " + bad);
+    INFO(body << "\n" << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::StartsWith(bad + ":"));
+    CHECK_THAT(r.output, Catch::Contains(expect));
+  };
+  refused("axes: [{key: contact_law.friction, from: 0.2, to: 0.6, step: 0.2 deg}]\n", "the same unit");
+  refused("axes: [{key: contact_law.friction, values: [\"0.2\"], from: \"0\"}]\n", "either values or from");
+  refused("axes: [{key: contact_law.friction, values: [\"0.2\", \"0.3\"]}, {key: law, values: [a]}]\ncombine: zip\n", "as many values");
+  refused("axes: [{key: contact_law.friction, values: [\"0.2\"]}]\nplot: {x: law, y: [ucs]}\n", "not an axis");
+  refused("axes: [{key: contact_law.frictoin, values: [\"0.2\"]}]\n", "frictoin");
+}
