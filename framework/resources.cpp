@@ -32,9 +32,11 @@ std::string gigabytes(double bytes) {
 
 }  // namespace
 
+double memory_estimate(const Packer& packer) { return packer.particle_estimate() * bytes_per_particle + packer.scratch_bytes(); }
+
 void check_memory(const Packer& packer, const ConfigNode& at) {
   const double n = packer.particle_estimate();
-  const double need = n * bytes_per_particle + packer.scratch_bytes();
+  const double need = memory_estimate(packer);
   const double have = available_bytes();
   if (!(need <= have) || !(n < 4.0e9)) {
     std::ostringstream os;

@@ -249,6 +249,8 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
   return sc;
 }
 
+double Scenario::memory_estimate() const { return packer_ ? rockdem::memory_estimate(*packer_) : 0.0; }
+
 std::string Scenario::resolved_yaml() const {
   YAML::Node out = YAML::Clone(root_.yaml());
   out["rockdem_version"] = std::string(ROCKDEM_VERSION);

@@ -55,6 +55,8 @@ class Scenario {
   // The state files its phases save (save_specimen).
   std::vector<std::string> saved_files() const;
   Simulation& simulation() { return *sim_; }
+  // Bytes its specimen needs, as estimated before it is built (0: not known in advance, a loaded specimen).
+  double memory_estimate() const;
 
  private:
   ConfigNode root_;

@@ -86,9 +86,31 @@ std::string join_flaws(const std::vector<int>& idx, const std::vector<Flaw>& fla
 
 }  // namespace
 
+void add_crack_params(ParamTable& t) {
+  t.number("crack_link", units::none, "micro-cracks closer than this many mean disc diameters join one macro-crack (sharing a disc always does)").def(1.5).min(0);
+  t.number("crack_tip_radius", units::none, "a crack that starts within this many mean disc diameters of a flaw tip started at the tip").def(3.0).above(0);
+  t.integer("crack_min_size", "micro-cracks a macro-crack needs (smaller clusters are counted, not classified)").def(int64_t(5)).min(1);
+}
+
+CrackSettings read_crack_settings(const Params& p) {
+  CrackSettings s;
+  s.link_diameters = p.num("crack_link");
+  s.tip_radius_diameters = p.num("crack_tip_radius");
+  s.min_size = size_t(p.integer("crack_min_size"));
+  return s;
+}
+
 void crack_section(Json& json, std::ostringstream& md, const Simulation& sim, const CrackInputs& in, const CrackSettings& s) {
   const Particles& p = sim.scene.particles;
   const std::vector<Flaw>& flaws = sim.scene.flaws;
+  const BreakCounts by_mode = count_breaks(sim.events, in.first_event);
+  Json broken = Json::object();
+  md << "\n| bond breaks | count |\n|---|---|\n";
+  for (size_t k = 1; k < break_modes.size(); ++k) {
+    broken[break_modes[k].name] = by_mode[k];
+    md << "| " << break_modes[k].name << " | " << by_mode[k] << " |\n";
+  }
+  json[key::bonds_broken] = broken;
   std::vector<analysis::MicroCrack> micro;
   std::vector<double> micro_time;
   for (size_t k = in.first_event; k < sim.events.size(); ++k) {

@@ -1,5 +1,5 @@
 #pragma once
-// The report's crack section: the bond breaks of the loading phase as macro-cracks (components/analysis/
+// The report's crack section: the bond breaks of the loading phase by mode, and as macro-cracks (components/analysis/
 // cracks.hpp), the flaws' coalescence and the fragments, to cracks.csv, fragments.csv, report.json and
 // report.md, with crack maps (cracks.svg at the end, cracks_at_*.svg at the marked stresses).
 #include <sstream>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "components/analysis/cracks.hpp"
+#include "framework/config.hpp"
 #include "framework/json.hpp"
 #include "framework/simulation.hpp"
 
@@ -26,6 +27,10 @@ struct CrackInputs {
   double mean_diameter = 0;
   std::string dir;
 };
+
+// The report recorder's crack_* parameters, and the settings they give.
+void add_crack_params(ParamTable& t);
+CrackSettings read_crack_settings(const Params& p);
 
 void crack_section(Json& json, std::ostringstream& md, const Simulation& sim, const CrackInputs& in, const CrackSettings& s);
 

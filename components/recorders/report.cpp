@@ -128,7 +128,6 @@ class Report final : public Recorder {
   void finish(const Simulation& sim) override {
     csv_.finish();
     if (dir_.empty() || curve_.axial_stress.size() < 10) return;
-    const BreakCounts by_mode = count_breaks(sim.events, first_event_);
     Json json;
     std::ostringstream md;
     md.precision(4);
@@ -151,12 +150,6 @@ class Report final : public Recorder {
       md << "\nThe curve could not be analysed: " << ex.what() << "\n";
     }
     quasi_static(json, md);
-    Json& broken = json[key::bonds_broken] = Json::object();
-    md << "\n| bond breaks | count |\n|---|---|\n";
-    for (size_t k = 1; k < break_modes.size(); ++k) {
-      broken[break_modes[k].name] = by_mode[k];
-      md << "| " << break_modes[k].name << " | " << by_mode[k] << " |\n";
-    }
     crack_section(json, md, sim, {first_event_, &time_, &curve_.axial_stress, mean_diameter_, dir_}, cracks_);
     write_json(dir_ + "/report.json", json);
     write_whole(dir_ + "/report.md", md.str());
@@ -431,19 +424,13 @@ void register_report(Catalog& c) {
   t.integer("every", "steps between the points of the analysed curves").def(int64_t(50)).min(1);
   t.number("elastic_from", units::none, "E and ν are fitted from this fraction of the peak stress").def(0.3).min(0).below(1);
   t.number("elastic_to", units::none, "… to this fraction").def(0.5).above(0).max(1);
-  t.number("crack_link", units::none, "micro-cracks closer than this many mean disc diameters join one macro-crack (sharing a disc always does)").def(1.5).min(0);
-  t.number("crack_tip_radius", units::none, "a crack that starts within this many mean disc diameters of a flaw tip started at the tip").def(3.0).above(0);
-  t.integer("crack_min_size", "micro-cracks a macro-crack needs (smaller clusters are counted, not classified)").def(int64_t(5)).min(1);
+  add_crack_params(t);
   c.recorders.add({"report", "macro properties of a lab test: E, ν, peak/UCS, σ_cc, σ_ci, σ_cd, stages; tensile strength (direct, Brazilian); breaks", t,
                    [](const Params& p, const BuildContext&) -> std::unique_ptr<Recorder> {
                      if (p.num("elastic_from") >= p.num("elastic_to")) p.node("elastic_to").fail("must be above elastic_from");
                      const Test test = p.str("test") == "brazilian" ? Test::brazilian : p.str("test") == "direct_tension" ? Test::tension : Test::compression;
-                     CrackSettings cracks;
-                     cracks.link_diameters = p.num("crack_link");
-                     cracks.tip_radius_diameters = p.num("crack_tip_radius");
-                     cracks.min_size = size_t(p.integer("crack_min_size"));
                      return std::make_unique<Report>(p.str("phase"), test, uint64_t(p.integer("every")), p.num("elastic_from"),
-                                                     p.num("elastic_to"), cracks);
+                                                     p.num("elastic_to"), read_crack_settings(p));
                    }});
 }
 

@@ -30,7 +30,8 @@ const char* usage =
     "  rockdem compare SCENARIO|SUITE --laws a,b[,c] [--out DIR] [--set ...] [--jobs N]   once per law, side by side\n"
     "  (--jobs N: tests at once, each in its own process; --specimen-cache DIR: where built specimens are kept)\n"
     "  rockdem check SCENARIO [--set key.path=value]...\n"
-    "  rockdem sweep FILE [--out DIR] [--set ...] [--jobs N]   a scenario over a table of values and seeds (a `sweep:` file); again: resumes\n"
+    "  rockdem sweep FILE [--out DIR] [--set ...] [--jobs N] [--engine local|slurm] [--partition P] [--account A]\n"
+    "      a scenario over a table of values and seeds (a `sweep:` file); run again, it resumes\n"
     "  rockdem tradeoff FILE [--out DIR] [--set ...] [--jobs N]   speed against error of each setting (a `tradeoff:` file)\n"
     "  rockdem calibrate FILE [--out DIR] [--resume] [--jobs N] [--seeds N] [--max-evals N]   fit a suite to lab targets (a `calibrate:` file)\n"
     "  rockdem calibrate SUITE --targets FILE --free key=lo:hi[:log],... [--seeds N|a,b,..] [--jobs N] [--max-evals N]\n"
@@ -43,6 +44,7 @@ struct Args {
   std::string command, scenario, out, kind;
   std::vector<std::string> laws, free, seeds;
   std::string specimen_cache, targets;
+  std::string engine = "local", partition, account;
   int max_evals = 0;
   bool resume = false;
   int jobs = 1;
@@ -83,6 +85,9 @@ Args parse_args(int argc, char** argv) {
     else if (s.starts_with("--set=")) a.sets.push_back(s.substr(6));
     else if (s == "--specimen-cache") a.specimen_cache = value("--specimen-cache");
     else if (s == "--jobs") a.jobs = count("--jobs");
+    else if (s == "--engine") a.engine = value("--engine");
+    else if (s == "--partition") a.partition = value("--partition");
+    else if (s == "--account") a.account = value("--account");
     else if (s == "--threads") a.threads = count("--threads");
     else if (s == "--lua-instructions") lua::set_scenario_instructions(uint64_t(count("--lua-instructions")));
     else if (s == "--laws" || s == "--free" || s == "--seeds") {
@@ -147,6 +152,7 @@ int cmd_list(const std::string& kind) {
     print_table("sweep", "a sweep file (rockdem sweep FILE): a scenario over a table of values of its keys, and seeds", sweep_table());
     print_table("sweep.axes", "one key swept: a list of values, or a range", sweep_axis_table());
     print_table("sweep.plot", "a figure against an axis", sweep_plot_table());
+    print_table("sweep.slurm", "sbatch settings for --engine slurm", sweep_slurm_table());
   }
   if (want("tradeoff")) {
     print_table("tradeoff", "a tradeoff file (rockdem tradeoff FILE): settings traded for speed, against a reference", tradeoff_table());
@@ -333,6 +339,10 @@ int main(int argc, char** argv) {
       o.sets = a.sets;
       o.jobs = a.jobs;
       o.quiet = a.quiet;
+      o.engine = a.engine;
+      o.partition = a.partition;
+      o.account = a.account;
+      if (o.engine != "local" && o.engine != "slurm") bad_usage("--engine " + o.engine + ": expected local or slurm");
       const std::string dir = run_sweep(a.scenario, o);
       std::fprintf(stderr, "sweep folder: %s (sweep.md, sweep.csv, sweep.json%s)\n", dir.c_str(),
                    std::filesystem::is_regular_file(dir + "/sweep.svg") ? ", sweep.svg" : "");

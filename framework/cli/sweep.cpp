@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "framework/cli/processes.hpp"
+#include "framework/cli/engine.hpp"
 #include "framework/cli/statistics.hpp"
 #include "framework/cli/suite.hpp"
 #include "framework/config.hpp"
@@ -35,6 +35,17 @@ ParamTable sweep_table() {
   t.string_list("seeds", "every point runs once per seed (`seed=` of the scenario)").def_list({"1"});
   t.string_list("figures", "report.json keys tabled (default: every number of the first whole report)").def_list({});
   t.block("plot", "a figure against an axis (table sweep.plot)").optional();
+  t.block("slurm", "how the tasks are submitted with --engine slurm (table sweep.slurm)").optional();
+  return t;
+}
+
+ParamTable sweep_slurm_table() {
+  ParamTable t;
+  t.string("partition", "sbatch --partition (default: the cluster's; --partition on the command line wins)").optional();
+  t.string("account", "sbatch --account (--account on the command line wins)").optional();
+  t.string("time", "time limit per task, as sbatch --time takes it").def("01:00:00");
+  t.number("memory", units::none, "memory per task in MB (default: twice the scenario's estimate, at least 512)").optional().above(0);
+  t.string_list("options", "more sbatch options, each as written after sbatch (--qos=short)").def_list({});
   return t;
 }
 
@@ -81,12 +92,15 @@ struct Spec {
   std::string plot_x, plot_by;
   std::vector<std::string> plot_y;
   std::optional<ConfigNode> axes_node;  // where a point that does not build is blamed
+  SlurmSettings slurm;
+  bool slurm_memory_given = false;
 };
 
-// Builds a point's scenario (nothing runs); a mistake is blamed on the sweep's axes, with the point named.
-void check_point(const Spec& s, const Point& pt) {
+// Builds a point's scenario (nothing runs) and returns its memory estimate (bytes); a mistake is blamed on the
+// sweep's axes, with the point named.
+double check_point(const Spec& s, const Point& pt) {
   try {
-    Scenario::build(ConfigTree::load_file(s.scenario, pt.sets));
+    return Scenario::build(ConfigTree::load_file(s.scenario, pt.sets)).memory_estimate();
   } catch (const ConfigError& e) {
     std::string sets;
     for (size_t k = s.sets.size(); k < pt.sets.size(); ++k) sets += (sets.empty() ? "" : " ") + pt.sets[k];
@@ -166,6 +180,14 @@ Spec parse(const std::string& path, const std::vector<std::string>& cli_sets) {
       ap.node(range ? "step" : "values").fail("combine: zip needs as many values on every axis (" +
                                               std::to_string(s.axes[0].values.size()) + " on the first)");
     s.axes.push_back(a);
+  }
+  if (root.child("slurm").defined()) {
+    Params sp = sweep_slurm_table().read(root.child("slurm"));
+    if (sp.has("partition")) s.slurm.partition = sp.str("partition");
+    if (sp.has("account")) s.slurm.account = sp.str("account");
+    s.slurm.time = sp.str("time");
+    if (sp.has("memory")) s.slurm.memory_mb = sp.num("memory"), s.slurm_memory_given = true;
+    s.slurm.options = sp.list("options");
   }
   if (root.child("plot").defined()) {
     Params pp = sweep_plot_table().read(root.child("plot"));
@@ -256,7 +278,8 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
   const std::string out = opt.out_dir.empty() ? "runs/" + s.name : opt.out_dir;
   std::vector<Point> points = points_of(s, out);
   // Every point's settings are checked before anything runs: a typo in the last value fails now, not in an hour.
-  for (const Point& pt : points) check_point(s, pt);
+  double memory_mb = 0;
+  for (const Point& pt : points) memory_mb = std::max(memory_mb, check_point(s, pt) / 1e6);
   fs::create_directories(out + "/points");
 
   std::vector<size_t> todo;
@@ -292,11 +315,22 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
                    fs::path(pt.dir).filename().c_str(), res.exit_code == 0 ? "done" : ("FAILED: " + res.error).c_str(),
                    res.wall_seconds);
   };
-  // The first point runs alone when the specimen cache is empty: it builds the specimen the others reuse.
+  EngineOptions engine;
+  engine.kind = opt.engine;
+  engine.jobs = opt.jobs;
+  engine.quiet = opt.quiet;
+  engine.slurm = s.slurm;
+  if (!opt.partition.empty()) engine.slurm.partition = opt.partition;
+  if (!opt.account.empty()) engine.slurm.account = opt.account;
+  if (!s.slurm_memory_given) engine.slurm.memory_mb = std::max(512.0, 2 * memory_mb);
+  engine.work_dir = out + "/slurm";
+  // The first point runs alone: it builds the specimen the others reuse from the cache.
   if (!runs.empty()) {
     std::vector<ChildRun> first(runs.begin(), runs.begin() + 1), rest(runs.begin() + 1, runs.end());
-    run_children(first, 1, nullptr, finished);
-    run_children(rest, opt.jobs, nullptr, [&](size_t k, const ChildResult& r) { finished(k + 1, r); });
+    EngineOptions one = engine;
+    one.work_dir += "/first";
+    run_batch(first, one, finished);
+    run_batch(rest, engine, [&](size_t k, const ChildResult& r) { finished(k + 1, r); });
   }
 
   // Gather every point.
@@ -332,8 +366,8 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
     csv << fs::path(points[k].dir).filename().string() << ',' << points[k].seed;
     for (const auto& v : points[k].values) csv << ',' << v;
     csv << ',' << status[k].value("exit_code", -1);
-    timing << fs::path(points[k].dir).filename().string() << ',' << num(status[k].value("wall_seconds", std::nan(""))) << ','
-           << num(status[k].value("cpu_seconds", std::nan(""))) << '\n';
+    timing << fs::path(points[k].dir).filename().string() << ',' << num(json_number(status[k], "wall_seconds")) << ','
+           << num(json_number(status[k], "cpu_seconds")) << '\n';
     for (const auto& f : figures) csv << ',' << num(figure(k, f));
     csv << '\n';
   }

@@ -7,19 +7,24 @@
 #include <string>
 #include <vector>
 
+#include "framework/cli/engine.hpp"
+
 namespace rockdem {
 
 class ParamTable;
 ParamTable sweep_table();
 ParamTable sweep_axis_table();
 ParamTable sweep_plot_table();
+ParamTable sweep_slurm_table();
 
 bool is_sweep_file(const std::string& path);
 
 struct SweepOptions {
   std::string out_dir;
   std::vector<std::string> sets;  // handed to every run
-  int jobs = 1;
+  std::string engine = "local";   // local or slurm
+  int jobs = 1;                   // local: runs at once
+  std::string partition, account;  // slurm: override the sweep file's
   bool quiet = false;
 };
 

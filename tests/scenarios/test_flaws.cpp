@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "support.hpp"
@@ -115,7 +116,14 @@ TEST_CASE("flaws: a closed flaw keeps its discs and leaves the contacts across i
   CHECK(ro["particles"].as<int>() < ri["particles"].as<int>());
   CHECK(rc["particles"].as<int>() == ri["particles"].as<int>());
   // A 12 mm line across discs of about 2.1 mm crosses at least four contacts; none of them is bonded.
-  CHECK(rc["bonds_at_start"].as<int>() <= ri["bonds_at_start"].as<int>() - 4);
+  auto bonds = [](const std::string& run) {
+    std::smatch m;
+    const std::string log = test::read_text(run + "/log.txt");
+    REQUIRE(std::regex_search(log, m, std::regex("bond_installer: ([0-9]+) bonds")));
+    return std::stoi(m[1]);
+  };
+  CHECK(bonds(closed) <= bonds(intact) - 4);
+  CHECK(bonds(closed) >= bonds(intact) - 20);
   CHECK(rc["flaws"][0]["closed"].as<bool>());
 }
 

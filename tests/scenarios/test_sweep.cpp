@@ -79,3 +79,36 @@ TEST_CASE("sweep: ranges, zip, and bad sweep files refused with file, line and k
   refused("axes: [{key: contact_law.friction, values: [\"0.2\"]}]\nplot: {x: law, y: [ucs]}\n", "not an axis");
   refused("axes: [{key: contact_law.frictoin, values: [\"0.2\"]}]\n", "frictoin");
 }
+
+TEST_CASE("sweep: the Slurm engine on a single-node cluster gives the local engine's table; a failed task is reported and re-submitted",
+          "[sweep][slurm]") {
+  // The cluster: munged, slurmctld and slurmd of Debian's packages on loopback, started for this test alone.
+  const std::string root = test::temp_dir("sweep_slurm");
+  fs::create_directories(root);
+  const std::string local = root + "/local", slurm = root + "/slurm", fail = root + "/fail";
+  auto l = test::run_cli("sweep " + dir + "small.yaml --jobs 2 --quiet --out " + local);
+  REQUIRE(l.status == 0);
+  const std::string bin = ROCKDEM_BINARY;
+  const std::string script = root + "/on_cluster.sh";
+  test::write_text(script, "set -u\n" + bin + " sweep " + dir + "small.yaml --engine slurm --out " + slurm + " > " + root +
+                               "/slurm.txt 2>&1; echo $? > " + root + "/slurm.status\n" + bin + " sweep " + dir +
+                               "one_fails.yaml --engine slurm --out " + fail + " > " + root + "/fail1.txt 2>&1; echo $? > " + root +
+                               "/fail1.status\n" + bin + " sweep " + dir + "one_fails.yaml --engine slurm --out " + fail + " > " + root +
+                               "/fail2.txt 2>&1; echo $? > " + root + "/fail2.status\n");
+  auto c = test::run_cli(std::string(ROCKDEM_TESTS_DIR) + "/slurm/with_cluster.sh bash " + script, "", false);
+  INFO(c.output);
+  REQUIRE(c.status == 0);
+  INFO(test::read_text(root + "/slurm.txt"));
+  CHECK(test::read_text(root + "/slurm.status") == "0\n");
+  CHECK_THAT(test::read_text(root + "/slurm.txt"), Catch::Contains("slurm: job array"));
+  // Same scenario, same seeds, same bytes: the table does not depend on where the points ran.
+  CHECK(test::read_text(slurm + "/sweep.csv") == test::read_text(local + "/sweep.csv"));
+  CHECK(test::read_text(slurm + "/sweep.json") == test::read_text(local + "/sweep.json"));
+  // The failed task: exit status 1, its error and log in sweep.md; the second run submits only it again.
+  INFO(test::read_text(root + "/fail1.txt"));
+  CHECK(test::read_text(root + "/fail1.status") == "1\n");
+  CHECK_THAT(test::read_text(root + "/fail1.txt"), Catch::Contains("1 of 2 runs failed"));
+  CHECK_THAT(test::read_text(fail + "/sweep.md"), Catch::Contains("p002-seed1: ") && Catch::Contains("max_steps") &&
+                                                      Catch::Contains("/points/p002-seed1/log.txt"));
+  CHECK_THAT(test::read_text(root + "/fail2.txt"), Catch::Contains("1 whole already, 1 to run"));
+}
