@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/cli/engine.hpp"
+
 namespace rockdem {
 
 class ParamTable;
@@ -21,6 +23,8 @@ struct CalibrateOptions {
   std::string out_dir;            // default runs/NAME (a new folder, or the existing one with --resume)
   std::vector<std::string> sets;  // handed to every run
   int jobs = 1;                   // suite runs (seeds) at once, each its own process
+  std::string engine = "local";   // or "slurm": each suite run a task of one job array
+  SlurmSettings slurm;
   bool resume = false;
   bool quiet = false;
   int max_evals = 0;              // > 0 overrides the file's

@@ -9,7 +9,7 @@
 #include <set>
 
 #include "framework/cli/calibrate_parts.hpp"
-#include "framework/cli/processes.hpp"
+#include "framework/cli/engine.hpp"
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
 
@@ -225,8 +225,17 @@ Evaluation evaluate(const Spec& s, const CalibrateOptions& opt, const std::strin
   const bool first = first_alone && (!fs::is_directory(cache, ec) || fs::is_empty(cache, ec));
   const size_t alone = first && !runs.empty() ? 1 : 0;
   std::vector<ChildRun> head(runs.begin(), runs.begin() + long(alone)), rest(runs.begin() + long(alone), runs.end());
-  run_children(head, 1, nullptr, finished);
-  run_children(rest, opt.jobs, nullptr, [&](size_t r, const ChildResult& c) { finished(r + alone, c); });
+  EngineOptions engine;
+  engine.kind = opt.engine;
+  engine.jobs = opt.jobs;
+  engine.slurm = opt.slurm;
+  engine.quiet = true;
+  engine.work_dir = (edir / "slurm").string();
+  EngineOptions first_engine = engine;
+  first_engine.jobs = 1;
+  first_engine.work_dir += "/first";
+  run_batch(head, first_engine, finished);
+  run_batch(rest, engine, [&](size_t r, const ChildResult& c) { finished(r + alone, c); });
 
   Evaluation e;
   e.index = index;

@@ -134,10 +134,14 @@ void run_slurm(const std::vector<ChildRun>& runs, const EngineOptions& e,
 }  // namespace
 
 void run_batch(const std::vector<ChildRun>& runs, const EngineOptions& engine,
-               const std::function<void(size_t, const ChildResult&)>& finished) {
+               const std::function<void(size_t, const ChildResult&)>& finished, const std::function<void(size_t)>& started) {
   if (runs.empty()) return;
-  if (engine.kind == "local") return run_children(runs, engine.jobs, nullptr, finished);
-  if (engine.kind == "slurm") return run_slurm(runs, engine, finished);
+  if (engine.kind == "local") return run_children(runs, engine.jobs, started, finished);
+  if (engine.kind == "slurm") {
+    if (started)
+      for (size_t k = 0; k < runs.size(); ++k) started(k);
+    return run_slurm(runs, engine, finished);
+  }
   throw ConfigError("--engine " + engine.kind + ": expected local or slurm");
 }
 

@@ -29,7 +29,9 @@ struct EngineOptions {
 // Runs every run; `finished(k, result)` is called in this process as runs end (local: in the order they end;
 // slurm: once the array is done, in order). Slurm: the tasks run `rockdem` by its absolute path, so it and the
 // run folders must be on a file system the compute nodes see.
+// `started(k)`, when given, is called as each run starts (slurm: as the array is submitted).
 void run_batch(const std::vector<ChildRun>& runs, const EngineOptions& engine,
-               const std::function<void(size_t, const ChildResult&)>& finished);
+               const std::function<void(size_t, const ChildResult&)>& finished,
+               const std::function<void(size_t)>& started = nullptr);
 
 }  // namespace rockdem

@@ -28,7 +28,8 @@ const char* usage =
     "      [--lua-instructions N]   what a Lua scenario file may run while it is loaded (default 1e9)\n"
     "  rockdem run SUITE [--out DIR] [--set law=NAME]... [--jobs N]   a suite file (`suite:`): every test, one table\n"
     "  rockdem compare SCENARIO|SUITE --laws a,b[,c] [--out DIR] [--set ...] [--jobs N]   once per law, side by side\n"
-    "  (--jobs N: tests at once, each in its own process; --specimen-cache DIR: where built specimens are kept)\n"
+    "  (--jobs N: tests at once, each in its own process; --specimen-cache DIR: where built specimens are kept;\n"
+    "   --engine slurm [--partition P] [--account A]: run, compare, calibrate and sweep submit their runs as a Slurm job array)\n"
     "  rockdem check SCENARIO [--set key.path=value]...\n"
     "  rockdem sweep FILE [--out DIR] [--set ...] [--jobs N] [--engine local|slurm] [--partition P] [--account A]\n"
     "      a scenario over a table of values and seeds (a `sweep:` file); run again, it resumes\n"
@@ -252,6 +253,9 @@ SuiteOptions suite_options(const Args& a) {
   o.jobs = a.jobs;
   o.quiet = a.quiet;
   o.specimen_cache = a.specimen_cache;
+  o.engine = a.engine;
+  o.slurm.partition = a.partition;
+  o.slurm.account = a.account;
   return o;
 }
 
@@ -259,6 +263,9 @@ CalibrateOptions calibrate_options(const Args& a) {
   CalibrateOptions o;
   o.out_dir = a.out;
   o.sets = a.sets;
+  o.engine = a.engine;
+  o.slurm.partition = a.partition;
+  o.slurm.account = a.account;
   o.jobs = a.jobs;
   o.quiet = a.quiet;
   o.resume = a.resume;
@@ -304,6 +311,7 @@ int cmd_run(const Args& a) {
 
 int main(int argc, char** argv) {
   Args a = parse_args(argc, argv);
+  if (a.engine != "local" && a.engine != "slurm") bad_usage("--engine " + a.engine + ": expected local or slurm");
   try {
     if (a.command == "run") return cmd_run(a);
     if (a.command == "check") {

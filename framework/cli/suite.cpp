@@ -1,6 +1,6 @@
 #include "framework/cli/suite.hpp"
 
-#include "framework/cli/processes.hpp"
+#include "framework/cli/engine.hpp"
 #include "framework/cli/suite_parts.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -207,13 +207,14 @@ void run_in_processes(const SuiteSpec& spec, const SuiteOptions& opt, std::vecto
     c.log = results[k].dir + "/log.txt";
     runs.push_back(c);
   }
-  run_children(
-      runs, opt.jobs,
-      [&](size_t k) {
-        if (!opt.quiet)
-          std::fprintf(stderr, "suite %s: test %zu/%zu %s (%s) started\n", spec.name.c_str(), k + 1, spec.tests.size(),
-                       results[k].name.c_str(), spec.law.c_str());
-      },
+  EngineOptions engine;
+  engine.kind = opt.engine;
+  engine.jobs = opt.jobs;
+  engine.slurm = opt.slurm;
+  engine.quiet = opt.quiet;
+  engine.work_dir = opt.out_dir + "/slurm";
+  run_batch(
+      runs, engine,
       [&](size_t k, const ChildResult& c) {
         TestResult& r = results[k];
         r.seconds = c.wall_seconds;
@@ -221,6 +222,11 @@ void run_in_processes(const SuiteSpec& spec, const SuiteOptions& opt, std::vecto
         collect(r);
         if (!opt.quiet)
           std::fprintf(stderr, "suite %s: test %s %s in %.1f s\n", spec.name.c_str(), r.name.c_str(), r.error.empty() ? "done" : "FAILED", r.seconds);
+      },
+      [&](size_t k) {
+        if (!opt.quiet)
+          std::fprintf(stderr, "suite %s: test %zu/%zu %s (%s) started\n", spec.name.c_str(), k + 1, spec.tests.size(),
+                       results[k].name.c_str(), spec.law.c_str());
       });
 }
 
@@ -238,7 +244,7 @@ std::vector<TestResult> run_tests(const SuiteSpec& spec, std::vector<Scenario>& 
     results[k].name = spec.tests[k].name;
     results[k].dir = opt.out_dir + "/" + results[k].name;
   }
-  if (opt.jobs > 1 && spec.tests.size() > 1) {
+  if ((opt.jobs > 1 || opt.engine != "local") && spec.tests.size() > 1) {
     run_in_processes(spec, opt, results);
     return results;
   }

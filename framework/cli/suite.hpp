@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/cli/engine.hpp"
+
 namespace rockdem {
 
 struct SuiteOptions {
@@ -14,6 +16,8 @@ struct SuiteOptions {
   std::string specimen_cache;         // default: out_dir
   int threads = 1;
   int jobs = 1;                       // tests run at once, each in its own process
+  std::string engine = "local";       // or "slurm": each test a task of one job array
+  SlurmSettings slurm;
   bool quiet = false;
 };
 

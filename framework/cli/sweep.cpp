@@ -28,7 +28,7 @@ ParamTable sweep_table() {
   ParamTable t;
   t.string("sweep", "name (its folder is runs/NAME, where a second run resumes)");
   t.string("description", "free text").optional();
-  t.string("scenario", "the scenario swept, relative to this file");
+  t.string("scenario", "the scenario or suite swept, relative to this file");
   t.string_list("set", "overrides for every point, as with --set").def_list({});
   t.block_list("axes", "the keys swept and their values (table sweep.axes)");
   t.choice("combine", {"product", "zip"}, "every combination of the axes' values, or their k-th values together").def("product");
@@ -100,6 +100,11 @@ struct Spec {
 // sweep's axes, with the point named.
 double check_point(const Spec& s, const Point& pt) {
   try {
+    // A suite's point is the whole suite: its report.json holds the suite's figures (φ, σ_c/σ_t, …).
+    if (is_suite_file(s.scenario)) {
+      check_suite(s.scenario, pt.sets);
+      return 0;
+    }
     return Scenario::build(ConfigTree::load_file(s.scenario, pt.sets)).memory_estimate();
   } catch (const ConfigError& e) {
     std::string sets;
@@ -146,7 +151,6 @@ Spec parse(const std::string& path, const std::vector<std::string>& cli_sets) {
   if (p.has("description")) s.description = p.str("description");
   s.scenario = (fs::path(path).parent_path() / p.str("scenario")).string();
   if (!fs::is_regular_file(s.scenario)) p.node("scenario").fail("no such scenario '" + s.scenario + "'");
-  if (is_suite_file(s.scenario)) p.node("scenario").fail("a sweep runs a scenario; sweep a suite's tests one by one");
   s.sets = p.list("set");
   for (const auto& c : cli_sets) s.sets.push_back(c);
   s.figures = p.list("figures");

@@ -20,7 +20,7 @@ mkdir -p "$dir/spool" "$dir/state" "$dir/log"
 dd if=/dev/urandom of="$dir/munge.key" bs=1024 count=1 status=none
 chmod 400 "$dir/munge.key"
 munged --foreground --force --key-file="$dir/munge.key" --socket="$dir/munge.socket" --pid-file="$dir/munged.pid" \
-       --log-file="$dir/log/munged.log" --seed-file="$dir/munged.seed" &
+       --log-file="$dir/log/munged.log" --seed-file="$dir/munged.seed" >"$dir/log/munged.out" 2>&1 &
 pids+=($!)
 cpus=$(nproc)
 memory=$(( $(awk '/MemTotal/ {print $2}' /proc/meminfo) / 1024 / 2 ))
@@ -54,9 +54,9 @@ PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$dir/slurm.conf
 for i in $(seq 50); do [ -S "$dir/munge.socket" ] && break; sleep 0.1; done
-slurmctld -D -i -f "$SLURM_CONF" &
+slurmctld -D -i -f "$SLURM_CONF" >"$dir/log/slurmctld.out" 2>&1 &
 pids+=($!)
-slurmd -D -f "$SLURM_CONF" -N localhost &
+slurmd -D -f "$SLURM_CONF" -N localhost >"$dir/log/slurmd.out" 2>&1 &
 pids+=($!)
 for i in $(seq 100); do
   state=$(sinfo -h -N -o %t 2>/dev/null | head -1 || true)
@@ -65,7 +65,7 @@ for i in $(seq 100); do
 done
 if [ "$state" != "idle" ]; then
   echo "with_cluster.sh: the node did not come up (state '$state'); logs:" >&2
-  tail -n 20 "$dir"/log/*.log >&2 || true
+  tail -n 20 "$dir"/log/* >&2 || true
   exit 3
 fi
 "$@"
