@@ -357,6 +357,15 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
     const Json& r = reports[k];
     return r.is_object() && r.contains(f) && r[f].is_number() ? r[f].get<double>() : std::nan("");
   };
+  // A figure that is a word (a crack type, a coalescence category): tabled as such, and counted over the seeds.
+  auto word = [&](size_t k, const std::string& f) {
+    const Json& r = reports[k];
+    return r.is_object() && r.contains(f) && r[f].is_string() ? r[f].get<std::string>() : std::string();
+  };
+  auto csv_cell = [&](size_t k, const std::string& f) {
+    const std::string w = word(k, f);
+    return w.empty() ? num(figure(k, f)) : "\"" + w + "\"";
+  };
 
   // Timings apart from the figures, so that the same points give the same sweep.csv wherever they ran.
   std::ostringstream csv, timing;
@@ -372,7 +381,7 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
     csv << ',' << status[k].value("exit_code", -1);
     timing << fs::path(points[k].dir).filename().string() << ',' << num(json_number(status[k], "wall_seconds")) << ','
            << num(json_number(status[k], "cpu_seconds")) << '\n';
-    for (const auto& f : figures) csv << ',' << num(figure(k, f));
+    for (const auto& f : figures) csv << ',' << csv_cell(k, f);
     csv << '\n';
   }
 
@@ -405,6 +414,16 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
     md << ' ' << ok << " |";
     row["runs"] = ok;
     for (const auto& f : figures) {
+      std::map<std::string, size_t> words;
+      for (size_t k = c * ns; k < (c + 1) * ns; ++k)
+        if (!word(k, f).empty()) ++words[word(k, f)];
+      if (!words.empty()) {
+        std::string cell;
+        for (const auto& [w, n] : words) cell += (cell.empty() ? "" : "; ") + w + " ×" + std::to_string(n);
+        row[f] = {{"values", words}};
+        md << ' ' << cell << " |";
+        continue;
+      }
       std::vector<double> v;
       for (size_t k = c * ns; k < (c + 1) * ns; ++k)
         if (std::isfinite(figure(k, f))) v.push_back(figure(k, f));

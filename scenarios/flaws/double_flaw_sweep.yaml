@@ -8,5 +8,6 @@ axes:
   - {key: law, values: [jiang_bond, parallel_bond]}
   - {key: vars.angle, from: 0 deg, to: 90 deg, step: 15 deg}
 seeds: ["1", "2", "3", "4", "5"]
-figures: [peak_stress, first_crack_stress, coalescence_stress, young_modulus, macro_cracks, fragments, largest_fragment_share]
+figures: [peak_stress, first_crack_stress, first_crack_type, coalescence_stress, coalescence_category, young_modulus, macro_cracks,
+          fragments, largest_fragment_share]
 plot: {x: vars.angle, y: [peak_stress, first_crack_stress, coalescence_stress], by: law}

@@ -1,6 +1,7 @@
 // `rockdem sweep`: a scenario over a table of values and seeds, each point in its own folder, resumable.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <regex>
 
 #include "framework/json.hpp"
 #include "support.hpp"
@@ -111,4 +112,24 @@ TEST_CASE("sweep: the Slurm engine on a single-node cluster gives the local engi
   CHECK_THAT(test::read_text(fail + "/sweep.md"), Catch::Contains("p002-seed1: ") && Catch::Contains("max_steps") &&
                                                       Catch::Contains("/points/p002-seed1/log.txt"));
   CHECK_THAT(test::read_text(root + "/fail2.txt"), Catch::Contains("1 whole already, 1 to run"));
+}
+
+TEST_CASE("sweep: a sweep killed halfway resumes with only the points it had not finished", "[sweep][cli]") {
+  const std::string out = test::temp_dir("sweep_killed");
+  // One point at a time; SIGKILL (no chance to tidy up) once the first point is whole.
+  const std::string cmd = std::string(ROCKDEM_BINARY) + " sweep " + dir + "small.yaml --jobs 1 --quiet --out " + out +
+                          " & pid=$!; for i in $(seq 600); do [ -f " + out + "/points/p001-seed1/point.json ] && break; sleep 0.05; done; "
+                          "kill -9 $pid; wait $pid; exit 0";
+  auto killed = test::run_cli("bash -c '" + cmd + "'", "", false);
+  INFO(killed.output);
+  REQUIRE(fs::is_regular_file(out + "/points/p001-seed1/point.json"));
+  CHECK(!fs::is_regular_file(out + "/sweep.csv"));  // the table is written only at the end
+  auto resumed = test::run_cli("sweep " + dir + "small.yaml --jobs 2 --out " + out);
+  INFO(resumed.output);
+  CHECK(resumed.status == 0);
+  // The first point is kept; the ones the kill cut short or never started run now.
+  CHECK(std::regex_search(resumed.output, std::regex("4 points, [1-3] whole already, [1-3] to run")));
+  const Json j = read_json(out + "/sweep.json");
+  CHECK(j["points"][0]["ucs"]["n"] == 2);
+  CHECK(j["points"][1]["ucs"]["n"] == 2);
 }
