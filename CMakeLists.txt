@@ -37,6 +37,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
+find_package(CLI11 2 REQUIRED CONFIG)  # the command line (Debian libcli11-dev)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 # NLopt (Debian's libnlopt-cxx-dev): the derivative-free algorithms of `rockdem calibrate`.
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
@@ -57,7 +58,7 @@ target_compile_definitions(rockdem_core PUBLIC
 file(GLOB ROCKDEM_APP_SOURCES CONFIGURE_DEPENDS framework/cli/*.cpp)
 list(REMOVE_ITEM ROCKDEM_APP_SOURCES ${CMAKE_SOURCE_DIR}/framework/cli/main.cpp)
 add_library(rockdem_app STATIC ${ROCKDEM_APP_SOURCES})
-target_link_libraries(rockdem_app PUBLIC rockdem_core PkgConfig::NLOPT)
+target_link_libraries(rockdem_app PUBLIC rockdem_core PkgConfig::NLOPT CLI11::CLI11)
 add_executable(rockdem framework/cli/main.cpp)
 target_link_libraries(rockdem PRIVATE rockdem_app)
 

@@ -52,6 +52,7 @@ struct BuildContext {
   uint64_t group_bit(const std::string& name, const ConfigNode& where) const;
   // Names of the closed flaws the scenario's flaw modifiers cut, which group_contact_law blocks may name.
   std::shared_ptr<std::vector<std::string>> closed_flaws = std::make_shared<std::vector<std::string>>();
+  std::shared_ptr<std::vector<std::string>> flaw_names = std::make_shared<std::vector<std::string>>();  // every flaw's
   // Folder where specimens built by other scenarios are kept and reused (set when the run starts).
   std::shared_ptr<std::string> specimen_cache = std::make_shared<std::string>();
   const SpecimenBuilder* specimens = nullptr;

@@ -340,11 +340,12 @@ class ContactForces final : public ContactModel, public ContactProbe {
           if (!inside(p.pos[i]) || !inside(p.pos[j])) continue;
         }
         if (pp_.scatter.unbonded_fraction > 0 && skip.uniform() < pp_.scatter.unbonded_fraction) continue;
-        // A closed flaw is a surface of no cohesion: nothing bonds across it. Tested after the draw, so that
-        // the other pairs draw as they would without the flaw.
-        if (std::any_of(scene.flaws.begin(), scene.flaws.end(), [&](const Flaw& f) { return f.closed && f.crosses(p.pos[i], p.pos[j]); }))
-          continue;
         const double factor = pp_.scatter.draw(rng);  // draws nothing without scatter
+        // Nothing bonds across a flaw: a closed one is a surface of no cohesion, and discs either side of an
+        // open slot narrower than their diameters would otherwise bridge it. Tested after both draws, so that
+        // the other pairs draw what they would without the flaw.
+        if (std::any_of(scene.flaws.begin(), scene.flaws.end(), [&](const Flaw& f) { return f.crosses(p.pos[i], p.pos[j]); }))
+          continue;
         Law::make_bond(state_[c], -gap, factor);
         ++made;
       }

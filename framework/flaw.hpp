@@ -1,7 +1,7 @@
 #pragma once
 // A pre-existing flaw: a straight slot of given length and aperture, centred at `centre`, inclined `angle`
-// from +x. Open flaws are cut out of the specimen (their discs removed); closed ones keep their discs, and the
-// contacts across them are never bonded and take the flaw's own contact parameters. Part of the scene, so
+// from +x. Open flaws are cut out of the specimen (their discs removed); closed ones keep their discs. No contact
+// across a flaw's line is bonded, and those across a closed one take the flaw's own contact parameters. Part of the scene, so
 // the bond installer, the contact law's parameter sets and the crack analysis read the same geometry.
 #include <algorithm>
 #include <cmath>
@@ -32,7 +32,10 @@ struct Flaw {
     const Vec2 a = tip(0), b = tip(1);
     auto side = [](const Vec2& o, const Vec2& u, const Vec2& v) { return cross(u - o, v - o); };
     const double d1 = side(a, b, p), d2 = side(a, b, q), d3 = side(p, q, a), d4 = side(p, q, b);
-    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+    // A centre exactly on the line (a lattice, a flaw through the centre) crosses it from either side alike;
+    // a segment along the line does not cross it.
+    if (d1 == 0 && d2 == 0) return false;
+    return d1 * d2 <= 0 && d3 * d4 <= 0;
   }
 };
 

@@ -108,6 +108,7 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
       for (Violation& v : check_admissible(law.info, block, sc.ctx_.thickness, "group_contact_law[" + std::to_string(k) + "]"))
         inadmissible.push_back(std::move(v));
       if (block.has("flaws")) {
+        if (block.list("flaws").empty()) block.node("flaws").fail("name at least one closed flaw");
         for (const auto& f : block.list("flaws")) flaw_uses.emplace_back(f, block.node("flaws"));
         sim->contacts->set_flaw_params(block.list("flaws"), block, sc.ctx_.thickness);
         continue;

@@ -111,6 +111,12 @@ void register_flaw(Catalog& c) {
                    [](const Params& p, const BuildContext& ctx) -> std::unique_ptr<Modifier> {
                      Flaw f;
                      f.name = p.str("name");
+                     // The name goes into cracks.csv, report.json and run.h5's comma-joined list.
+                     if (f.name.empty() || f.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
+                       p.node("name").fail("'" + f.name + "': a flaw's name is letters, digits, _ and - only");
+                     if (std::find(ctx.flaw_names->begin(), ctx.flaw_names->end(), f.name) != ctx.flaw_names->end())
+                       p.node("name").fail("a second flaw named " + f.name + "; give each flaw its own name");
+                     ctx.flaw_names->push_back(f.name);
                      f.length = p.num("length");
                      f.aperture = p.num("aperture");
                      f.angle = p.num("angle");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/cli/arguments.hpp"
 #include "framework/cli/calibrate.hpp"
 #include "framework/cli/contact_test.hpp"
 #include "framework/errors.hpp"
@@ -22,93 +23,6 @@ using namespace rockdem;
 
 namespace {
 
-const char* usage =
-    "usage:\n"
-    "  rockdem run SCENARIO [--out DIR] [--set key.path=value]... [--threads N] [--quiet] [--unsafe-lua]\n"
-    "      [--lua-instructions N]   what a Lua scenario file may run while it is loaded (default 1e9)\n"
-    "  rockdem run SUITE [--out DIR] [--set law=NAME]... [--jobs N]   a suite file (`suite:`): every test, one table\n"
-    "  rockdem compare SCENARIO|SUITE --laws a,b[,c] [--out DIR] [--set ...] [--jobs N]   once per law, side by side\n"
-    "  (--jobs N: tests at once, each in its own process; --specimen-cache DIR: where built specimens are kept;\n"
-    "   --engine slurm [--partition P] [--account A]: run, compare, calibrate and sweep submit their runs as a Slurm job array)\n"
-    "  rockdem check SCENARIO [--set key.path=value]...\n"
-    "  rockdem sweep FILE [--out DIR] [--set ...] [--jobs N] [--engine local|slurm] [--partition P] [--account A]\n"
-    "      a scenario over a table of values and seeds (a `sweep:` file); run again, it resumes\n"
-    "  rockdem tradeoff FILE [--out DIR] [--set ...] [--jobs N]   speed against error of each setting (a `tradeoff:` file)\n"
-    "  rockdem calibrate FILE [--out DIR] [--resume] [--jobs N] [--seeds N] [--max-evals N]   fit a suite to lab targets (a `calibrate:` file)\n"
-    "  rockdem calibrate SUITE --targets FILE --free key=lo:hi[:log],... [--seeds N|a,b,..] [--jobs N] [--max-evals N]\n"
-    "  rockdem resume RUN_FOLDER [--threads N] [--quiet]   continue a killed run from its checkpoint\n"
-    "  rockdem contact TEST [--out DIR] [--set key.path=value]...   two-particle contact test\n"
-    "  rockdem list [KIND]          KIND: scenario, packer, contact_law, controller, recorder, modifier, suite, sweep, tradeoff, calibrate, contact_test\n"
-    "  rockdem bench [SCENARIO] [--json] [--set key.path=value]... [--threads N]\n";
-
-struct Args {
-  std::string command, scenario, out, kind;
-  std::vector<std::string> laws, free, seeds;
-  std::string specimen_cache, targets;
-  std::string engine = "local", partition, account;
-  int max_evals = 0;
-  bool resume = false;
-  int jobs = 1;
-  std::vector<std::string> sets;
-  int threads = 1;
-  bool quiet = false, json = false, unsafe_lua = false;
-};
-
-[[noreturn]] void bad_usage(const std::string& msg) {
-  std::fprintf(stderr, "rockdem: %s\n%s", msg.c_str(), usage);
-  std::exit(2);
-}
-
-Args parse_args(int argc, char** argv) {
-  Args a;
-  if (argc < 2) bad_usage("no command given");
-  a.command = argv[1];
-  for (int i = 2; i < argc; ++i) {
-    std::string s = argv[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= argc) bad_usage(std::string(flag) + " needs a value");
-      return argv[++i];
-    };
-    // A count of at least one (threads, jobs).
-    auto count = [&](const char* flag) {
-      std::string v = value(flag);
-      int n = 0;
-      try {
-        n = std::stoi(v);
-      } catch (...) {
-        bad_usage(std::string(flag) + " expects a whole number, got '" + v + "'");
-      }
-      if (n < 1) bad_usage(std::string(flag) + " must be at least 1");
-      return n;
-    };
-    if (s == "--out") a.out = value("--out");
-    else if (s == "--set") a.sets.push_back(value("--set"));
-    else if (s.starts_with("--set=")) a.sets.push_back(s.substr(6));
-    else if (s == "--specimen-cache") a.specimen_cache = value("--specimen-cache");
-    else if (s == "--jobs") a.jobs = count("--jobs");
-    else if (s == "--engine") a.engine = value("--engine");
-    else if (s == "--partition") a.partition = value("--partition");
-    else if (s == "--account") a.account = value("--account");
-    else if (s == "--threads") a.threads = count("--threads");
-    else if (s == "--lua-instructions") lua::set_scenario_instructions(uint64_t(count("--lua-instructions")));
-    else if (s == "--laws" || s == "--free" || s == "--seeds") {
-      std::string v = value(s.c_str()), item;
-      std::istringstream in(v);
-      auto& list = s == "--laws" ? a.laws : (s == "--free" ? a.free : a.seeds);
-      while (std::getline(in, item, ','))
-        if (!item.empty()) list.push_back(item);
-    } else if (s == "--targets") a.targets = value("--targets");
-    else if (s == "--max-evals") a.max_evals = count("--max-evals");
-    else if (s == "--resume") a.resume = true;
-    else if (s == "--quiet") a.quiet = true;
-    else if (s == "--unsafe-lua") a.unsafe_lua = true;
-    else if (s == "--json") a.json = true;
-    else if (s.starts_with("--")) bad_usage("unknown option " + s);
-    else if (a.scenario.empty()) a.scenario = s;
-    else bad_usage("unexpected argument " + s);
-  }
-  return a;
-}
 
 void print_table(const std::string& title, const std::string& summary, const ParamTable& t) {
   std::cout << "### " << title << "\n";
@@ -173,7 +87,7 @@ int cmd_list(const std::string& kind) {
     print_table("contact_test", "the two-particle contact test (rockdem contact)", contact_test_table());
     print_table("contact_test.path", "one leg of the path: displacement increments over `steps`, or a normal force reached and then held", contact_leg_table());
   }
-  if (!any) bad_usage("unknown kind '" + kind + "'");
+  if (!any) bad_usage("list", "unknown kind '" + kind + "'");
   return 0;
 }
 
@@ -229,7 +143,7 @@ int cmd_bench(const Args& a) {
 }
 
 int cmd_contact(const Args& a) {
-  if (a.scenario.empty()) bad_usage("contact needs a contact-test file");
+  if (a.scenario.empty()) bad_usage(a.command, "contact needs a contact-test file");
   ContactTest ct = ContactTest::build(ConfigTree::load_file(a.scenario, a.sets));
   const std::string dir = a.out.empty() ? unused_folder("runs/" + ct.name()) : a.out;
   auto runs = ct.run();
@@ -277,23 +191,24 @@ CalibrateOptions calibrate_options(const Args& a) {
 }
 
 int cmd_compare(const Args& a) {
-  if (a.scenario.empty()) bad_usage("compare needs a scenario or suite file");
-  if (a.laws.size() < 2) bad_usage("compare needs --laws with at least two law names, e.g. --laws jiang_bond,parallel_bond");
+  if (a.scenario.empty()) bad_usage(a.command, "compare needs a scenario or suite file");
+  if (a.laws.size() < 2) bad_usage(a.command, "compare needs --laws with at least two law names, e.g. --laws jiang_bond,parallel_bond");
   const std::string dir = run_compare(a.scenario, a.laws, suite_options(a));
   std::fprintf(stderr, "comparison: %s (compare.md, compare.json, compare.svg, cracks.svg)\n", dir.c_str());
   return 0;
 }
 
 int cmd_run(const Args& a) {
-  if (a.scenario.empty()) bad_usage("run needs a scenario file");
-  if (is_tradeoff_file(a.scenario)) bad_usage(a.scenario + " is a tradeoff file: run it with `rockdem tradeoff " + a.scenario + "`");
-  if (is_sweep_file(a.scenario)) bad_usage(a.scenario + " is a sweep file: run it with `rockdem sweep " + a.scenario + "`");
-  if (is_calibrate_file(a.scenario)) bad_usage(a.scenario + " is a calibrate file: run it with `rockdem calibrate " + a.scenario + "`");
+  if (a.scenario.empty()) bad_usage(a.command, "run needs a scenario file");
+  if (is_tradeoff_file(a.scenario)) bad_usage(a.command, a.scenario + " is a tradeoff file: run it with `rockdem tradeoff " + a.scenario + "`");
+  if (is_sweep_file(a.scenario)) bad_usage(a.command, a.scenario + " is a sweep file: run it with `rockdem sweep " + a.scenario + "`");
+  if (is_calibrate_file(a.scenario)) bad_usage(a.command, a.scenario + " is a calibrate file: run it with `rockdem calibrate " + a.scenario + "`");
   if (is_suite_file(a.scenario)) {
     const std::string dir = run_suite(a.scenario, suite_options(a));
     std::fprintf(stderr, "suite folder: %s (suite.md, suite.json, suite.svg; one folder per test)\n", dir.c_str());
     return 0;
   }
+  if (a.engine != "local") bad_usage(a.command, "--engine " + a.engine + " sends the tests of a suite to the cluster; a single scenario runs here");
   Scenario sc = Scenario::build(ConfigTree::load_file(a.scenario, a.sets, a.unsafe_lua), a.unsafe_lua);
   RunOptions opt;
   opt.quiet = a.quiet;
@@ -311,11 +226,10 @@ int cmd_run(const Args& a) {
 
 int main(int argc, char** argv) {
   Args a = parse_args(argc, argv);
-  if (a.engine != "local" && a.engine != "slurm") bad_usage("--engine " + a.engine + ": expected local or slurm");
   try {
     if (a.command == "run") return cmd_run(a);
     if (a.command == "check") {
-      if (a.scenario.empty()) bad_usage("check needs a scenario file");
+      if (a.scenario.empty()) bad_usage(a.command, "check needs a scenario file");
       if (is_tradeoff_file(a.scenario)) check_tradeoff(a.scenario, a.sets);
       else if (is_sweep_file(a.scenario)) check_sweep(a.scenario, a.sets);
       else if (is_calibrate_file(a.scenario)) check_calibrate(a.scenario, calibrate_options(a));
@@ -327,7 +241,7 @@ int main(int argc, char** argv) {
     if (a.command == "list") return cmd_list(a.scenario);
     if (a.command == "contact") return cmd_contact(a);
     if (a.command == "resume") {
-      if (a.scenario.empty()) bad_usage("resume needs a run folder");
+      if (a.scenario.empty()) bad_usage(a.command, "resume needs a run folder");
       const std::string dir = a.scenario;
       Scenario sc = Scenario::build(ConfigTree::load_file(dir + "/config.resolved.yaml", {}, a.unsafe_lua), a.unsafe_lua);
       RunOptions opt;
@@ -341,7 +255,7 @@ int main(int argc, char** argv) {
     if (a.command == "bench") return cmd_bench(a);
     if (a.command == "compare") return cmd_compare(a);
     if (a.command == "sweep") {
-      if (a.scenario.empty() || !is_sweep_file(a.scenario)) bad_usage("sweep needs a sweep file (`sweep:` at the top)");
+      if (a.scenario.empty() || !is_sweep_file(a.scenario)) bad_usage(a.command, "sweep needs a sweep file (`sweep:` at the top)");
       SweepOptions o;
       o.out_dir = a.out;
       o.sets = a.sets;
@@ -350,14 +264,13 @@ int main(int argc, char** argv) {
       o.engine = a.engine;
       o.partition = a.partition;
       o.account = a.account;
-      if (o.engine != "local" && o.engine != "slurm") bad_usage("--engine " + o.engine + ": expected local or slurm");
       const std::string dir = run_sweep(a.scenario, o);
       std::fprintf(stderr, "sweep folder: %s (sweep.md, sweep.csv, sweep.json%s)\n", dir.c_str(),
                    std::filesystem::is_regular_file(dir + "/sweep.svg") ? ", sweep.svg" : "");
       return 0;
     }
     if (a.command == "tradeoff") {
-      if (a.scenario.empty() || !is_tradeoff_file(a.scenario)) bad_usage("tradeoff needs a tradeoff file (`tradeoff:` at the top)");
+      if (a.scenario.empty() || !is_tradeoff_file(a.scenario)) bad_usage(a.command, "tradeoff needs a tradeoff file (`tradeoff:` at the top)");
       TradeoffOptions o;
       o.out_dir = a.out;
       o.sets = a.sets;
@@ -369,18 +282,14 @@ int main(int argc, char** argv) {
     }
     if (a.command == "calibrate") {
       if (a.scenario.empty() || (!is_calibrate_file(a.scenario) && !is_suite_file(a.scenario)))
-        bad_usage("calibrate needs a calibrate file (`calibrate:` at the top) or a suite with --targets and --free");
-      if (!is_calibrate_file(a.scenario) && a.free.empty()) bad_usage("calibrate SUITE needs --free key=lo:hi[,key=lo:hi]");
+        bad_usage(a.command, "calibrate needs a calibrate file (`calibrate:` at the top) or a suite with --targets and --free");
+      if (!is_calibrate_file(a.scenario) && a.free.empty()) bad_usage(a.command, "calibrate SUITE needs --free key=lo:hi[,key=lo:hi]");
       const std::string dir = run_calibrate(a.scenario, calibrate_options(a));
       std::fprintf(stderr, "calibrate folder: %s (result.md, %scalibrate.csv, calibrate.log, state.json, convergence.svg)\n", dir.c_str(),
                    std::filesystem::is_regular_file(dir + "/result.yaml") ? "result.yaml, " : "no feasible point, so no result.yaml; ");
       return 0;
     }
-    if (a.command == "--help" || a.command == "-h" || a.command == "help") {
-      std::printf("%s", usage);
-      return 0;
-    }
-    bad_usage("unknown command '" + a.command + "'");
+    bad_usage(a.command, "unknown command '" + a.command + "'");
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

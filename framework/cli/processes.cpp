@@ -1,10 +1,12 @@
 #include "framework/cli/processes.hpp"
 
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -32,6 +34,9 @@ void run_children(const std::vector<ChildRun>& runs, int jobs, const std::functi
       if (started) started(next);
       const pid_t pid = fork();
       if (pid == 0) {
+        // Dies with its parent: a killed sweep or suite leaves no run writing into a folder it will reuse.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() == 1) _exit(127);
         std::freopen(runs[next].output.empty() ? "/dev/null" : runs[next].output.c_str(), "w", stderr);
         execv(self.c_str(), argv.data());
         _exit(127);

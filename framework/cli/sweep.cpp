@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <regex>
@@ -81,6 +82,7 @@ struct Point {
   uint64_t seed = 1;
   std::string dir;
   std::vector<std::string> sets;
+  std::string config_hash;  // of the point's resolved scenario: an edited scenario is not whole any more
 };
 
 struct Spec {
@@ -96,16 +98,31 @@ struct Spec {
   bool slurm_memory_given = false;
 };
 
-// Builds a point's scenario (nothing runs) and returns its memory estimate (bytes); a mistake is blamed on the
-// sweep's axes, with the point named.
-double check_point(const Spec& s, const Point& pt) {
+// FNV-1a of a text, as 16 hex digits.
+std::string text_hash(const std::string& text) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
+  return buf;
+}
+
+// Builds a point's scenario (nothing runs), notes the hash of its resolved configuration and returns its memory
+// estimate (bytes); a mistake is blamed on the sweep's axes, with the point named.
+double check_point(const Spec& s, Point& pt) {
   try {
     // A suite's point is the whole suite: its report.json holds the suite's figures (φ, σ_c/σ_t, …).
     if (is_suite_file(s.scenario)) {
       check_suite(s.scenario, pt.sets);
+      std::ifstream in(s.scenario);
+      std::stringstream text;
+      text << in.rdbuf();
+      pt.config_hash = text_hash(text.str());
       return 0;
     }
-    return Scenario::build(ConfigTree::load_file(s.scenario, pt.sets)).memory_estimate();
+    const Scenario sc = Scenario::build(ConfigTree::load_file(s.scenario, pt.sets));
+    pt.config_hash = text_hash(sc.resolved_yaml());
+    return sc.memory_estimate();
   } catch (const ConfigError& e) {
     std::string sets;
     for (size_t k = s.sets.size(); k < pt.sets.size(); ++k) sets += (sets.empty() ? "" : " ") + pt.sets[k];
@@ -163,6 +180,7 @@ Spec parse(const std::string& path, const std::vector<std::string>& cli_sets) {
     } catch (const std::exception&) {
     }
     if (v < 0 || used != text.size()) p.node("seeds").fail("'" + text + "' is not a whole number >= 0");
+    if (std::find(s.seeds.begin(), s.seeds.end(), uint64_t(v)) != s.seeds.end()) p.node("seeds").fail("seed " + text + " is listed twice");
     s.seeds.push_back(uint64_t(v));
   }
   if (s.seeds.empty()) p.node("seeds").fail("at least one seed");
@@ -201,6 +219,10 @@ Spec parse(const std::string& path, const std::vector<std::string>& cli_sets) {
     if (!keys.count(s.plot_x)) pp.node("x").fail("'" + s.plot_x + "' is not an axis of the sweep");
     if (!s.plot_by.empty() && !keys.count(s.plot_by)) pp.node("by").fail("'" + s.plot_by + "' is not an axis of the sweep");
     if (s.plot_y.empty()) pp.node("y").fail("at least one figure");
+    if (!s.figures.empty())
+      for (const auto& y : s.plot_y)
+        if (std::find(s.figures.begin(), s.figures.end(), y) == s.figures.end())
+          pp.node("y").fail("'" + y + "' is not one of the sweep's figures");
     const Axis& ax = *std::find_if(s.axes.begin(), s.axes.end(), [&](const Axis& a) { return a.key == s.plot_x; });
     for (const auto& v : ax.values) {
       double x;
@@ -256,7 +278,8 @@ bool is_whole(const Point& pt) {
   if (!fs::is_regular_file(marker) || !fs::is_regular_file(pt.dir + "/report.json")) return false;
   try {
     const Json j = read_json(marker);
-    return j.value("exit_code", -1) == 0 && j.value("sets", std::vector<std::string>{}) == pt.sets;
+    return j.value("exit_code", -1) == 0 && j.value("sets", std::vector<std::string>{}) == pt.sets &&
+           j.value("config_hash", std::string()) == pt.config_hash;
   } catch (const ConfigError&) {
     return false;
   }
@@ -274,7 +297,7 @@ std::string num(double v, bool short_form = false) {
 
 void check_sweep(const std::string& path, const std::vector<std::string>& sets) {
   const Spec s = parse(path, sets);
-  for (const Point& pt : points_of(s, "check")) check_point(s, pt);
+  for (Point& pt : points_of(s, "check")) check_point(s, pt);
 }
 
 std::string run_sweep(const std::string& path, const SweepOptions& opt) {
@@ -283,7 +306,7 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
   std::vector<Point> points = points_of(s, out);
   // Every point's settings are checked before anything runs: a typo in the last value fails now, not in an hour.
   double memory_mb = 0;
-  for (const Point& pt : points) memory_mb = std::max(memory_mb, check_point(s, pt) / 1e6);
+  for (Point& pt : points) memory_mb = std::max(memory_mb, check_point(s, pt) / 1e6);
   fs::create_directories(out + "/points");
 
   std::vector<size_t> todo;
@@ -307,6 +330,7 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
     const Point& pt = points[todo[r]];
     Json j;
     j["sets"] = pt.sets;
+    j["config_hash"] = pt.config_hash;
     j["exit_code"] = res.exit_code;
     j["wall_seconds"] = res.wall_seconds;
     j["cpu_seconds"] = res.cpu_seconds;
@@ -455,7 +479,7 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
           ch.lines.push_back({by, {}, {}});
         }
         const Json& cell = summary[c][f];
-        if (!cell.is_object() || cell["mean"].is_null()) continue;
+        if (!cell.is_object() || !cell.contains("mean") || cell["mean"].is_null()) continue;  // a word, or no value
         double x;
         std::string unit;
         split_quantity(points[c * ns].values[ix], x, unit);

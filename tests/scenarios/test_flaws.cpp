@@ -94,7 +94,10 @@ TEST_CASE("flaws: an open flaw lowers the strength; two flaws report their geome
   CHECK(g["spacing"].as<double>() == Approx(0.012).margin(1e-9));
   CHECK(g["ligament"].as<double>() == Approx(std::sqrt(0.004 * 0.004 + 0.012 * 0.012)).epsilon(1e-9));
   CHECK(g["bridging_angle_deg"].as<double>() == Approx(std::atan2(12.0, 4.0) * 180 / M_PI).epsilon(1e-9));
-  CHECK(rd["coalescence_category"].IsScalar());
+  // "none", or a mode and where the joining cracks meet the two flaws.
+  const std::string category = rd["coalescence_category"].as<std::string>();
+  INFO(category);
+  CHECK(std::regex_match(category, std::regex("none|(tensile|shear|mixed), (tip-tip|tip-face|face-face)")));
 }
 
 TEST_CASE("flaws: a closed flaw keeps its discs and leaves the contacts across it unbonded", "[e2e][flaws]") {

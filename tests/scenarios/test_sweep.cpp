@@ -48,7 +48,7 @@ TEST_CASE("sweep: every point at every seed, one table; run again, only the poin
 
 TEST_CASE("sweep: a point that fails is reported with its log, the others still tabled; exit status 1", "[sweep][cli]") {
   const std::string out = test::temp_dir("sweep_fail");
-  // The second value lets the loading phase run at most 50 steps: it stops as a failure ("more than max_steps").
+  // Every point's loading phase may run at most 50 steps: all four stop as failures ("more than max_steps").
   auto r = test::run_cli("sweep " + dir + "small.yaml --out " + out +
                          " --set 'phases.1.stop={peak_drop: 0.3, axial_strain: 0.02, max_steps: 50}'");
   INFO(r.output);

@@ -156,6 +156,73 @@ TEST_CASE("contact-law assignment: pairs inside a group get the group's paramete
   CHECK(std::abs(fs_default) == Approx(0.5 * fn_default).epsilon(1e-9));  // default pair: sliding at μ·F_n
 }
 
+TEST_CASE("contact-law assignment: pairs across a closed flaw get the flaw's parameters, others keep the law's", "[groups][flaws]") {
+  // The same two sliding pairs; a closed flaw (a vertical segment) lies between the discs of the first pair only.
+  Simulation sim;
+  sim.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0.5}");
+  const auto* e = Catalog::get().contact_laws.find("linear");
+  sim.contacts->set_flaw_params({"joint"}, e->table.read(test::yaml("{kn: 1.0e6, friction: 0.1}")), 1.0);
+  Particles& p = sim.scene.particles;
+  const double r = 0.01, overlap = 1e-5;
+  for (double y : {0.0, 0.1}) {
+    p.add(Vec2(0, y), r);
+    p.add(Vec2(2 * r - overlap, y), r);
+  }
+  assign_masses(p, Material{2650, MassModel::disc}, 1.0);
+  Flaw joint;
+  joint.name = "joint";
+  joint.closed = true;
+  joint.centre = Vec2(r, 0);
+  joint.length = 0.02;
+  joint.angle = M_PI / 2;
+  sim.scene.flaws.push_back(joint);
+  ++sim.scene.groups_version;
+  for (size_t q = 0; q < 4; ++q) p.fixed[q] = fix_x | fix_y | fix_rotation;
+  p.vel[1] = p.vel[3] = Vec2(0, 1e-3);
+  sim.scene.local_damping = 0;
+  sim.prepare();
+  sim.begin_phase();
+  for (int k = 0; k < 50; ++k) sim.step({});
+  p.vel[1] = p.vel[3] = Vec2::Zero();
+  sim.step({});
+  auto frame = [&](size_t a, size_t b) {
+    Vec2 n = (p.pos[b] - p.pos[a]).normalized();
+    return std::pair{p.force[b].dot(n), p.force[b].dot(perp(n))};
+  };
+  auto [fn_flaw, fs_flaw] = frame(0, 1);
+  auto [fn_default, fs_default] = frame(2, 3);
+  CHECK(fn_flaw == Approx(10.0).epsilon(0.01));
+  CHECK(std::abs(fs_flaw) == Approx(0.1 * fn_flaw).epsilon(1e-9));        // across the flaw: its friction
+  CHECK(std::abs(fs_default) == Approx(0.5 * fn_default).epsilon(1e-9));  // beside it: the law's
+}
+
+TEST_CASE("flaw geometry: crossing, on-line centres, distance and the pair's ligament and bridging angle", "[flaws]") {
+  Flaw f;
+  f.centre = Vec2(0, 0);
+  f.length = 2;
+  f.aperture = 0.2;
+  f.angle = 0;
+  CHECK(f.crosses(Vec2(0, -1), Vec2(0, 1)));
+  CHECK_FALSE(f.crosses(Vec2(2, -1), Vec2(2, 1)));     // beyond a tip
+  CHECK_FALSE(f.crosses(Vec2(0, 0.1), Vec2(0, 1)));    // both above
+  // A centre exactly on the line crosses from either side alike; a segment along the line does not cross.
+  CHECK(f.crosses(Vec2(0.5, 0), Vec2(0.5, 1)));
+  CHECK(f.crosses(Vec2(0.5, 0), Vec2(0.5, -1)));
+  CHECK_FALSE(f.crosses(Vec2(-0.5, 0), Vec2(0.5, 0)));
+  CHECK(f.distance(Vec2(0, 0.05)) == 0);
+  CHECK(f.distance(Vec2(0, 0.5)) == Approx(0.4));
+  CHECK(f.distance(Vec2(1.5, 0)) == Approx(0.4));
+  Flaw g = f;
+  g.centre = Vec2(3, 4);  // tips (2, 4) and (4, 4): inner tips f's (1, 0) and g's (2, 4)
+  const FlawPairGeometry pg = flaw_pair_geometry(f, g);
+  CHECK(pg.inner_tip_a == 1);
+  CHECK(pg.inner_tip_b == 0);
+  CHECK(pg.ligament == Approx(std::sqrt(17.0)));
+  CHECK(pg.bridging_angle == Approx(std::atan2(4.0, 1.0) * 180 / M_PI));
+  CHECK(pg.overlap == Approx(-1.0));  // a horizontal gap of 1
+  CHECK(pg.spacing == Approx(4.0));
+}
+
 TEST_CASE("groups: a bond installer bonds only pairs inside its groups", "[groups]") {
   auto sc = Scenario::build(test::yaml(R"(
 contact_law: {name: jiang_bond, kn: 1.0e7, tensile_strength: 1 MPa, compressive_strength: 10 MPa, shear_strength: 2 MPa}
