@@ -130,3 +130,23 @@ TEST_CASE("scenarios: every shipped scenario and suite passes rockdem check", "[
   }
   CHECK(checked >= 20);
 }
+
+TEST_CASE("cli: --help lists the commands, COMMAND --help its options, --version the version; a mistake is one line, exit 2", "[cli]") {
+  auto help = test::run_cli("--help");
+  CHECK(help.status == 0);
+  for (const char* c : {"run", "compare", "check", "sweep", "tradeoff", "calibrate", "resume", "contact", "list", "bench"})
+    CHECK_THAT(help.output, Catch::Contains(std::string("  ") + c + " "));
+  auto sweep = test::run_cli("sweep --help");
+  CHECK(sweep.status == 0);
+  CHECK_THAT(sweep.output, Catch::Contains("--engine") && Catch::Contains("--partition") && Catch::Contains("--jobs"));
+  auto version = test::run_cli("--version");
+  CHECK(version.status == 0);
+  CHECK_THAT(version.output, Catch::StartsWith("rockdem " ROCKDEM_VERSION));
+  for (const char* bad : {"run", "run a.yaml --jobs 0", "run a.yaml --bogus", "sweep a.yaml --engine pbs", "frobnicate"}) {
+    auto r = test::run_cli(bad);
+    INFO(bad << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    CHECK_THAT(r.output, Catch::Contains("--help"));
+  }
+}
