@@ -299,7 +299,11 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
     const size_t iby = s.plot_by.empty() ? s.axes.size()
                                          : size_t(std::find_if(s.axes.begin(), s.axes.end(), [&](const Axis& a) { return a.key == s.plot_by; }) - s.axes.begin());
     for (const auto& f : s.plot_y) {
-      svg::Chart ch{f + " against " + s.plot_x + " (mean over the seeds; sweep.md has the spread)", s.plot_x, f, {}, {}, "", {}};
+      double x0;
+      std::string x_unit;
+      split_quantity(points[0].values[ix], x0, x_unit);
+      svg::Chart ch{f + " against " + s.plot_x + " (mean over the seeds; sweep.md has the spread)",
+                    s.plot_x + (x_unit.empty() ? "" : " [" + x_unit + "]"), f + " (SI)", {}, {}, "", {}};
       std::map<std::string, size_t> line_of;
       for (size_t c = 0; c < combos; ++c) {
         const std::string by = iby < s.axes.size() ? points[c * ns].values[iby] : f;

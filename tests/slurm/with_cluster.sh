@@ -8,6 +8,10 @@ set -euo pipefail
 for tool in munged slurmctld slurmd sbatch squeue scontrol sinfo; do
   command -v "$tool" >/dev/null || { echo "with_cluster.sh: $tool is not installed (run .ci/setup)" >&2; exit 3; }
 done
+if [ "$(id -u)" -ne 0 ]; then
+  echo "with_cluster.sh: needs root (slurmd starts each job as its user); run the Slurm test as root" >&2
+  exit 3
+fi
 dir=$(mktemp -d /tmp/rockdem_slurm.XXXXXX)
 pids=()
 stop() {
