@@ -2,7 +2,9 @@
 // rigidly through 90°. Shear force and moment are kept as scalars in the contact frame, so they must come
 // out unchanged while the force vectors on the particles turn with the pair.
 #include <catch2/catch.hpp>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "support.hpp"
@@ -122,12 +124,12 @@ TEST_CASE("contact-law assignment: named walls get their own parameters", "[wall
   CHECK(top.force.x() == 0.0);  // frictionless
 }
 
-TEST_CASE("contact-law assignment: pairs inside a group get the group's parameters", "[groups]") {
-  // Two pressed pairs sliding at the same rate; the pair whose discs are both in group 0 is frictionless.
-  Simulation sim;
-  sim.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0.5}");
-  const auto* e = Catalog::get().contact_laws.find("linear");
-  sim.contacts->set_group_params(1, e->table.read(test::yaml("{kn: 1.0e6, friction: 0}")), 1.0);
+namespace {
+
+// Two pressed pairs of discs, (0, 1) and (2, 3), sliding at the same rate under `sim.contacts` (linear, μ 0.5);
+// `mark` singles out the first pair for a parameter rule. Returns each pair's normal and shear force in its
+// own contact frame (the pairs have turned a little as they slid).
+std::array<std::pair<double, double>, 2> slide_two_pairs(Simulation& sim, const std::function<void(Simulation&)>& mark) {
   Particles& p = sim.scene.particles;
   const double r = 0.01, overlap = 1e-5;
   for (double y : {0.0, 0.1}) {
@@ -135,7 +137,7 @@ TEST_CASE("contact-law assignment: pairs inside a group get the group's paramete
     p.add(Vec2(2 * r - overlap, y), r);
   }
   assign_masses(p, Material{2650, MassModel::disc}, 1.0);
-  p.groups[0] = p.groups[1] = 1;  // the first pair
+  mark(sim);
   for (size_t q = 0; q < 4; ++q) p.fixed[q] = fix_x | fix_y | fix_rotation;
   p.vel[1] = p.vel[3] = Vec2(0, 1e-3);  // the second disc of each pair slides ~35 µm along the contact
   sim.scene.local_damping = 0;
@@ -144,53 +146,47 @@ TEST_CASE("contact-law assignment: pairs inside a group get the group's paramete
   for (int k = 0; k < 50; ++k) sim.step({});
   p.vel[1] = p.vel[3] = Vec2::Zero();
   sim.step({});  // forces evaluated where the discs now are
-  // In each pair's contact frame (the pairs have turned a little as they slid).
   auto frame = [&](size_t a, size_t b) {
     Vec2 n = (p.pos[b] - p.pos[a]).normalized();
     return std::pair{p.force[b].dot(n), p.force[b].dot(perp(n))};
   };
-  auto [fn_group, fs_group] = frame(0, 1);
-  auto [fn_default, fs_default] = frame(2, 3);
+  return {frame(0, 1), frame(2, 3)};
+}
+
+}  // namespace
+
+TEST_CASE("contact-law assignment: pairs inside a group get the group's parameters", "[groups]") {
+  // The pair whose discs are both in group 0 is frictionless.
+  Simulation sim;
+  sim.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0.5}");
+  const auto* e = Catalog::get().contact_laws.find("linear");
+  sim.contacts->set_group_params(1, e->table.read(test::yaml("{kn: 1.0e6, friction: 0}")), 1.0);
+  const auto forces = slide_two_pairs(sim, [](Simulation& s) { s.scene.particles.groups[0] = s.scene.particles.groups[1] = 1; });
+  const auto [fn_group, fs_group] = forces[0];
+  const auto [fn_default, fs_default] = forces[1];
   CHECK(fn_group == Approx(10.0).epsilon(0.01));
   CHECK(std::abs(fs_group) < 1e-12);                                     // group pair: frictionless
   CHECK(std::abs(fs_default) == Approx(0.5 * fn_default).epsilon(1e-9));  // default pair: sliding at μ·F_n
 }
 
 TEST_CASE("contact-law assignment: pairs across a closed flaw get the flaw's parameters, others keep the law's", "[groups][flaws]") {
-  // The same two sliding pairs; a closed flaw (a vertical segment) lies between the discs of the first pair only.
+  // A closed flaw (a vertical segment) lies between the discs of the first pair only.
   Simulation sim;
   sim.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0.5}");
   const auto* e = Catalog::get().contact_laws.find("linear");
   sim.contacts->set_flaw_params({"joint"}, e->table.read(test::yaml("{kn: 1.0e6, friction: 0.1}")), 1.0);
-  Particles& p = sim.scene.particles;
-  const double r = 0.01, overlap = 1e-5;
-  for (double y : {0.0, 0.1}) {
-    p.add(Vec2(0, y), r);
-    p.add(Vec2(2 * r - overlap, y), r);
-  }
-  assign_masses(p, Material{2650, MassModel::disc}, 1.0);
-  Flaw joint;
-  joint.name = "joint";
-  joint.closed = true;
-  joint.centre = Vec2(r, 0);
-  joint.length = 0.02;
-  joint.angle = M_PI / 2;
-  sim.scene.flaws.push_back(joint);
-  ++sim.scene.groups_version;
-  for (size_t q = 0; q < 4; ++q) p.fixed[q] = fix_x | fix_y | fix_rotation;
-  p.vel[1] = p.vel[3] = Vec2(0, 1e-3);
-  sim.scene.local_damping = 0;
-  sim.prepare();
-  sim.begin_phase();
-  for (int k = 0; k < 50; ++k) sim.step({});
-  p.vel[1] = p.vel[3] = Vec2::Zero();
-  sim.step({});
-  auto frame = [&](size_t a, size_t b) {
-    Vec2 n = (p.pos[b] - p.pos[a]).normalized();
-    return std::pair{p.force[b].dot(n), p.force[b].dot(perp(n))};
-  };
-  auto [fn_flaw, fs_flaw] = frame(0, 1);
-  auto [fn_default, fs_default] = frame(2, 3);
+  const auto forces = slide_two_pairs(sim, [](Simulation& s) {
+    Flaw joint;
+    joint.name = "joint";
+    joint.closed = true;
+    joint.centre = Vec2(0.01, 0);
+    joint.length = 0.02;
+    joint.angle = M_PI / 2;
+    s.scene.flaws.push_back(joint);
+    ++s.scene.groups_version;
+  });
+  const auto [fn_flaw, fs_flaw] = forces[0];
+  const auto [fn_default, fs_default] = forces[1];
   CHECK(fn_flaw == Approx(10.0).epsilon(0.01));
   CHECK(std::abs(fs_flaw) == Approx(0.1 * fn_flaw).epsilon(1e-9));        // across the flaw: its friction
   CHECK(std::abs(fs_default) == Approx(0.5 * fn_default).epsilon(1e-9));  // beside it: the law's
