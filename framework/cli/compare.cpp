@@ -1,11 +1,13 @@
 // `rockdem compare`: a scenario or a suite run once per law on the identical specimen, side by side.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "components/analysis/report_keys.hpp"
@@ -121,6 +123,35 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
     all_identical = all_identical && same;
     md << " " << (same ? "yes" : "NO") << " |\n";
   }
+  // A single test: every figure its report has, law beside law (the suite table above holds only a suite's).
+  std::vector<std::string> figure_keys;
+  std::vector<std::map<std::string, double>> figures(laws.size());
+  if (!suite) {
+    for (size_t k = 0; k < laws.size(); ++k) {
+      const Json& rep = per_law[k][0].report;
+      if (!rep.is_object()) continue;
+      auto add = [&](const std::string& name, const Json& v) {
+        if (!v.is_number()) return;
+        if (std::find(figure_keys.begin(), figure_keys.end(), name) == figure_keys.end()) figure_keys.push_back(name);
+        figures[k][name] = v.get<double>();
+      };
+      for (const auto& [name, v] : rep.items()) {
+        if (v.is_object())
+          for (const auto& [sub, w] : v.items()) add(name + "." + sub, w);  // bonds_broken.tension, …
+        else add(name, v);
+      }
+    }
+    md << "\n| every figure of the test's report.json (SI) |";
+    for (const auto& l : laws) md << " " << l << " |";
+    md << "\n|---|";
+    for (size_t k = 0; k < laws.size(); ++k) md << "---|";
+    md << "\n";
+    for (const auto& f : figure_keys) {
+      md << "| `" << f << "` |";
+      for (size_t k = 0; k < laws.size(); ++k) md << " " << (figures[k].count(f) ? fmt(figures[k][f], 4) : "–") << " |";
+      md << "\n";
+    }
+  }
   md << "\nWall time of each law's runs:";
   for (size_t k = 0; k < laws.size(); ++k) md << " " << laws[k] << " " << fmt(seconds[k], 3) << " s" << (k + 1 < laws.size() ? ";" : ".");
   md << "\n\n![curves](compare.svg)\n\n![crack maps](cracks.svg)\n";
@@ -128,7 +159,10 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
   json["scenario"] = path;
   json["identical_specimens"] = all_identical;
   Json& by_law = json["laws"] = Json::object();
-  for (size_t k = 0; k < laws.size(); ++k) by_law[laws[k]] = {{"properties", json_of(props[k])}, {"wall_seconds", seconds[k]}};
+  for (size_t k = 0; k < laws.size(); ++k) {
+    by_law[laws[k]] = {{"properties", json_of(props[k])}, {"wall_seconds", seconds[k]}};
+    if (!suite) by_law[laws[k]]["figures"] = figures[k];
+  }
 
   // One chart per test with every law's curve; the crack maps of each test in a row, one per law.
   std::vector<svg::Chart> charts;

@@ -271,3 +271,23 @@ TEST_CASE("membrane: a biaxial test with the flexible boundary, both laws, confi
     CHECK(confined["young_modulus"].as<double>() == Approx(free["young_modulus"].as<double>()).epsilon(0.25));
   }
 }
+
+TEST_CASE("compare: a single biaxial test tables every figure of its report, law beside law", "[e2e][lab]") {
+  const std::string out = run_dir("compare_biaxial");
+  auto r = test::run_cli("compare " + ldb + "biaxial.yaml --laws jiang_bond,parallel_bond" + small + " --out " + out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const YAML::Node j = YAML::LoadFile(out + "/compare.json");
+  for (const char* law : {"jiang_bond", "parallel_bond"}) {
+    const YAML::Node f = j["laws"][law]["figures"];
+    const YAML::Node rep = YAML::LoadFile(out + "/" + law + "/biaxial/report.json");
+    // Each figure is the test's own, not just E.
+    for (const char* k : {"peak_stress", "poisson_ratio", "sigma_ci", "sigma_cd", "axial_strain_at_peak", "lateral_strain_at_peak", "macro_cracks"}) {
+      INFO(law << " " << k);
+      REQUIRE(f[k].IsScalar());
+      CHECK(f[k].as<double>() == rep[k].as<double>());
+    }
+    CHECK(f["bonds_broken.shear"].as<double>() == rep["bonds_broken"]["shear"].as<double>());
+  }
+  CHECK_THAT(test::read_text(out + "/compare.md"), Catch::Contains("| `sigma_cd` |"));
+}
