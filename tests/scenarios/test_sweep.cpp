@@ -96,6 +96,12 @@ TEST_CASE("sweep: the Slurm engine on a single-node cluster gives the local engi
                                "one_fails.yaml --engine slurm --out " + fail + " > " + root + "/fail1.txt 2>&1; echo $? > " + root +
                                "/fail1.status\n" + bin + " sweep " + dir + "one_fails.yaml --engine slurm --out " + fail + " > " + root +
                                "/fail2.txt 2>&1; echo $? > " + root + "/fail2.status\n");
+  // A task cancelled while it runs leaves no exit file: its state comes from scontrol.
+  const std::string cancel = root + "/cancel";
+  test::write_text(script, test::read_text(script) + bin + " sweep " + dir + "cancelled.yaml --engine slurm --out " + cancel +
+                               " > " + root + "/cancel.txt 2>&1 & pid=$!\nfor i in $(seq 600); do [ -f " + cancel +
+                               "/slurm/job_id ] && break; sleep 0.1; done\nsleep 2\nscancel $(cat " + cancel +
+                               "/slurm/job_id)\nwait $pid; echo $? > " + root + "/cancel.status\n");
   auto c = test::run_cli(std::string(ROCKDEM_TESTS_DIR) + "/slurm/with_cluster.sh bash " + script, "", false);
   INFO(c.output);
   REQUIRE(c.status == 0);
@@ -112,6 +118,9 @@ TEST_CASE("sweep: the Slurm engine on a single-node cluster gives the local engi
   CHECK_THAT(test::read_text(fail + "/sweep.md"), Catch::Contains("p002-seed1: ") && Catch::Contains("max_steps") &&
                                                       Catch::Contains("/points/p002-seed1/log.txt"));
   CHECK_THAT(test::read_text(root + "/fail2.txt"), Catch::Contains("1 whole already, 1 to run"));
+  INFO(test::read_text(root + "/cancel.txt"));
+  CHECK(test::read_text(root + "/cancel.status") == "1\n");
+  CHECK_THAT(test::read_text(cancel + "/sweep.md"), Catch::Contains("ended without its exit file: Slurm state CANCELLED"));
 }
 
 TEST_CASE("sweep: a sweep killed halfway resumes with only the points it had not finished", "[sweep][cli]") {
