@@ -5,6 +5,7 @@
 // the bond installer, the contact law's parameter sets and the crack analysis read the same geometry.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "framework/vec.hpp"
@@ -60,7 +61,7 @@ inline FlawPairGeometry flaw_pair_geometry(const Flaw& a, const Flaw& b) {
         g.inner_tip_b = j;
       }
   const Vec2 join = b.tip(g.inner_tip_b) - a.tip(g.inner_tip_a);
-  double angle = std::atan2(join.y(), join.x()) * 180 / 3.14159265358979323846;
+  double angle = std::atan2(join.y(), join.x()) * 180 / std::numbers::pi;
   if (angle < 0) angle += 180;
   g.bridging_angle = angle >= 180 ? 0 : angle;
   const double a_lo = std::min(a.tip(0).x(), a.tip(1).x()), a_hi = std::max(a.tip(0).x(), a.tip(1).x());

@@ -187,7 +187,7 @@ std::string mode_of(const std::vector<MicroCrack>& micro, const std::vector<size
 
 // Where the crack started: at a tip (the nearest tip of any flaw, within the tip radius), on a flaw's face (the
 // nearest flaw within the touch distance), or away from every flaw.
-void locate_origin(Crack& c, const std::vector<FlawLine>& flaws, const CrackOptions& o) {
+void locate_origin(Crack& c, const std::vector<Flaw>& flaws, const CrackOptions& o) {
   double nearest_tip = std::numeric_limits<double>::infinity();
   for (size_t f = 0; f < flaws.size(); ++f)
     for (int t = 0; t < 2; ++t) {
@@ -208,11 +208,11 @@ void locate_origin(Crack& c, const std::vector<FlawLine>& flaws, const CrackOpti
 }
 
 // Park & Bobet's (2009) names for cracks from a flaw's tip; the windows are ours (CRACKS.md).
-std::string type_of(const Crack& c, const std::vector<MicroCrack>& micro, const std::vector<FlawLine>& flaws,
+std::string type_of(const Crack& c, const std::vector<MicroCrack>& micro, const std::vector<Flaw>& flaws,
                     const std::vector<Vec2>& points, const Vec2& axis, const Vec2& mean, const Vec2& loading) {
   const std::string family = c.mode == "tensile" ? "tensile" : c.mode == "shear" ? "shear" : "mixed";
   if (c.origin != "tip") return c.origin + " " + family;
-  const FlawLine& flaw = flaws[size_t(c.origin_flaw)];
+  const Flaw& flaw = flaws[size_t(c.origin_flaw)];
   if (family == "tensile") {
     // A wing grows from a tip toward the side of σ1 that tip is on: up from the upper tip, down from the lower.
     const bool across_load = std::abs(flaw.direction().dot(loading)) < std::sin(wing_horizontal_window / degrees_per_radian);
@@ -235,7 +235,7 @@ std::string type_of(const Crack& c, const std::vector<MicroCrack>& micro, const 
 
 // Everything about one macro-crack but its id.
 Crack describe(const std::vector<size_t>& members, const std::vector<MicroCrack>& micro,
-               const std::vector<std::vector<int>>& touches, const std::vector<FlawLine>& flaws, const CrackOptions& o,
+               const std::vector<std::vector<int>>& touches, const std::vector<Flaw>& flaws, const CrackOptions& o,
                const Vec2& loading) {
   Crack c;
   c.members = members;
@@ -275,7 +275,7 @@ Crack describe(const std::vector<size_t>& members, const std::vector<MicroCrack>
 // every break that touches it, so two flaws have coalesced at the first break after which one set holds both.
 // Unlike the macro-cracks, these sets do join through a flaw: a crack from A's tip and one from A's face meet
 // in A.
-std::vector<Coalescence> coalescences(const std::vector<MicroCrack>& micro, const std::vector<FlawLine>& flaws,
+std::vector<Coalescence> coalescences(const std::vector<MicroCrack>& micro, const std::vector<Flaw>& flaws,
                                       const CrackOptions& o, const std::vector<std::pair<size_t, size_t>>& linked,
                                       const std::vector<std::vector<int>>& touches, const std::vector<int>& crack_of) {
   const size_t n = micro.size(), nodes = n + flaws.size();
@@ -312,7 +312,7 @@ std::vector<Coalescence> coalescences(const std::vector<MicroCrack>& micro, cons
     joined.clear();
     for (; next_link < linked.size() && linked[next_link].first == k; ++next_link) join(k, linked[next_link].second);
     for (int f : touches[k]) {
-      const FlawLine& flaw = flaws[size_t(f)];
+      const Flaw& flaw = flaws[size_t(f)];
       for (int t = 0; t < 2; ++t)
         if ((flaw.tip(t) - micro[k].point).norm() <= o.tip_radius) reached_at_tip[size_t(f)] = true;
       join(k, n + size_t(f));
@@ -336,7 +336,7 @@ std::vector<Coalescence> coalescences(const std::vector<MicroCrack>& micro, cons
 
 }  // namespace
 
-CrackReport analyse_cracks(const std::vector<MicroCrack>& micro, const std::vector<FlawLine>& flaws, const CrackOptions& o) {
+CrackReport analyse_cracks(const std::vector<MicroCrack>& micro, const std::vector<Flaw>& flaws, const CrackOptions& o) {
   for (size_t k = 0; k < micro.size(); ++k) {
     if (k > 0 && micro[k].step < micro[k - 1].step)
       throw std::invalid_argument("analyse_cracks: micro-crack " + std::to_string(k) + " is earlier than the one before it");

@@ -15,9 +15,6 @@
 
 namespace rockdem::analysis {
 
-// The flaws as the scene holds them (framework/flaw.hpp): one geometry for the cutter, the bonds and the analysis.
-using FlawLine = Flaw;
-
 // One broken bond, as the break log holds it, with the axial stress of the specimen when it broke.
 struct MicroCrack {
   uint64_t step = 0;
@@ -83,7 +80,7 @@ struct CrackReport {
 };
 
 // `micro` must be in time order (as the break log is).
-CrackReport analyse_cracks(const std::vector<MicroCrack>& micro, const std::vector<FlawLine>& flaws, const CrackOptions& o);
+CrackReport analyse_cracks(const std::vector<MicroCrack>& micro, const std::vector<Flaw>& flaws, const CrackOptions& o);
 
 struct Fragment {
   size_t discs = 0;

@@ -13,7 +13,7 @@ namespace rockdem {
 struct SlurmSettings {
   std::string partition, account;  // empty: the cluster's defaults
   std::string time = "01:00:00";   // per task (sbatch --time)
-  double memory_mb = 0;            // per task; 0: from the scenario's estimate, at least 512 MB
+  double memory_mb = 0;            // per task; the engine asks for at least 512 MB
   std::vector<std::string> options;  // more sbatch options, as written after `sbatch` (--qos=short)
   double poll_seconds = 2;
 };

@@ -159,6 +159,14 @@ int cmd_contact(const Args& a) {
   return 0;
 }
 
+// The engine the command line names, for any command's options that have `engine` and `slurm`.
+template <class Options>
+void engine_from(const Args& a, Options& o) {
+  o.engine = a.engine;
+  o.slurm.partition = a.partition;
+  o.slurm.account = a.account;
+}
+
 SuiteOptions suite_options(const Args& a) {
   SuiteOptions o;
   o.out_dir = a.out;
@@ -167,9 +175,7 @@ SuiteOptions suite_options(const Args& a) {
   o.jobs = a.jobs;
   o.quiet = a.quiet;
   o.specimen_cache = a.specimen_cache;
-  o.engine = a.engine;
-  o.slurm.partition = a.partition;
-  o.slurm.account = a.account;
+  engine_from(a, o);
   return o;
 }
 
@@ -177,9 +183,7 @@ CalibrateOptions calibrate_options(const Args& a) {
   CalibrateOptions o;
   o.out_dir = a.out;
   o.sets = a.sets;
-  o.engine = a.engine;
-  o.slurm.partition = a.partition;
-  o.slurm.account = a.account;
+  engine_from(a, o);
   o.jobs = a.jobs;
   o.quiet = a.quiet;
   o.resume = a.resume;
@@ -261,9 +265,7 @@ int main(int argc, char** argv) {
       o.sets = a.sets;
       o.jobs = a.jobs;
       o.quiet = a.quiet;
-      o.engine = a.engine;
-      o.partition = a.partition;
-      o.account = a.account;
+      engine_from(a, o);
       const std::string dir = run_sweep(a.scenario, o);
       std::fprintf(stderr, "sweep folder: %s (sweep.md, sweep.csv, sweep.json%s)\n", dir.c_str(),
                    std::filesystem::is_regular_file(dir + "/sweep.svg") ? ", sweep.svg" : "");

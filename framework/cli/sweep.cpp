@@ -30,14 +30,7 @@ using namespace sweep;
 
 namespace {
 
-// FNV-1a of a text, as 16 hex digits.
-std::string text_hash(const std::string& text) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
-  return buf;
-}
+std::string text_hash(const std::string& text) { return hex64(fnv1a(text.data(), text.size())); }
 
 // Builds a point's scenario (nothing runs), notes the hash of its resolved configuration and returns its memory
 // estimate (bytes); a mistake is blamed on the sweep's axes, with the point named.
@@ -177,9 +170,9 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
   engine.jobs = opt.jobs;
   engine.quiet = opt.quiet;
   engine.slurm = s.slurm;
-  if (!opt.partition.empty()) engine.slurm.partition = opt.partition;
-  if (!opt.account.empty()) engine.slurm.account = opt.account;
-  if (!s.slurm_memory_given) engine.slurm.memory_mb = std::max(512.0, 2 * memory_mb);
+  if (!opt.slurm.partition.empty()) engine.slurm.partition = opt.slurm.partition;
+  if (!opt.slurm.account.empty()) engine.slurm.account = opt.slurm.account;
+  if (!s.slurm_memory_given) engine.slurm.memory_mb = 2 * memory_mb;  // the engine adds its floor
   engine.work_dir = out + "/slurm";
   // The first point runs alone: it builds the specimen the others reuse from the cache.
   if (!runs.empty()) {

@@ -24,7 +24,7 @@ struct SweepOptions {
   std::vector<std::string> sets;  // handed to every run
   std::string engine = "local";   // local or slurm
   int jobs = 1;                   // local: runs at once
-  std::string partition, account;  // slurm: override the sweep file's
+  SlurmSettings slurm;            // from the command line: a partition or account given overrides the file's
   bool quiet = false;
 };
 

@@ -48,8 +48,8 @@ std::vector<MicroCrack> in_time_order(const std::vector<std::vector<MicroCrack>>
 }
 
 // A flaw 10 mm long, 1 mm wide, at 45°, centred at the origin: its upper tip (tip 1) is at (3.54, 3.54) mm.
-FlawLine inclined_flaw(double degrees = 45) {
-  FlawLine f;
+Flaw inclined_flaw(double degrees = 45) {
+  Flaw f;
   f.name = "flaw";
   f.length = 10 * mm, f.aperture = 1 * mm, f.angle = degrees * std::numbers::pi / 180;
   return f;
@@ -63,7 +63,7 @@ CrackOptions flaw_options() {
 }
 
 // One crack of 10 breaks from `from` along `direction`, 0.5 mm apart, the first 0.2 mm out.
-Crack single_crack(const FlawLine& flaw, const Vec2& from, const Vec2& direction, BreakMode mode) {
+Crack single_crack(const Flaw& flaw, const Vec2& from, const Vec2& direction, BreakMode mode) {
   const CrackReport r = analyse_cracks(chain(from + 0.2 * mm * direction, direction, 10, 0.5 * mm, 1, 0, mode), {flaw}, flaw_options());
   REQUIRE(r.cracks.size() == 1);
   return r.cracks[0];
@@ -227,8 +227,8 @@ TEST_CASE("cracks: mode by shares, and for a mixed crack which kind came first",
   CHECK(modes({shear, combined, tension, shear, rolling, tension, tension, shear}).mode == "shear-tensile");
 }
 
-TEST_CASE("cracks: FlawLine direction, tips and distance to the slot", "[cracks]") {
-  FlawLine f;
+TEST_CASE("cracks: Flaw direction, tips and distance to the slot", "[cracks]") {
+  Flaw f;
   f.centre = Vec2(1, 2), f.length = 4, f.aperture = 0.5, f.angle = 30 * std::numbers::pi / 180;
   const Vec2 d = at_degrees(30), n = at_degrees(120);
   CHECK((f.direction() - d).norm() < 1e-15);
@@ -243,7 +243,7 @@ TEST_CASE("cracks: FlawLine direction, tips and distance to the slot", "[cracks]
 }
 
 TEST_CASE("cracks: where a crack started, at a flaw's tip, on its face or away from it", "[cracks]") {
-  const FlawLine flaw = inclined_flaw();
+  const Flaw flaw = inclined_flaw();
   const Crack at_tip = single_crack(flaw, flaw.tip(1), at_degrees(90), BreakMode::tension);
   CHECK(at_tip.origin == "tip");
   CHECK(at_tip.origin_flaw == 0);
@@ -264,7 +264,7 @@ TEST_CASE("cracks: where a crack started, at a flaw's tip, on its face or away f
 }
 
 TEST_CASE("cracks: from a flaw's upper tip, a tensile crack growing up is a wing, one growing down an anti-wing", "[cracks]") {
-  const FlawLine flaw = inclined_flaw();
+  const Flaw flaw = inclined_flaw();
   const Crack up = single_crack(flaw, flaw.tip(1), at_degrees(90), BreakMode::tension);
   CHECK(up.mode == "tensile");
   CHECK(up.type == "wing");
@@ -276,14 +276,14 @@ TEST_CASE("cracks: from a flaw's upper tip, a tensile crack growing up is a wing
   CHECK(single_crack(flaw, flaw.tip(0), at_degrees(-90), BreakMode::tension).type == "wing");
   CHECK(single_crack(flaw, flaw.tip(0), at_degrees(90), BreakMode::tension).type == "anti-wing");
   // A flaw square to σ1 has no upper tip: a tensile crack from its tip is a wing either way.
-  const FlawLine flat = inclined_flaw(3);
+  const Flaw flat = inclined_flaw(3);
   CHECK(single_crack(flat, flat.tip(1), at_degrees(-90), BreakMode::tension).type == "wing");
-  const FlawLine steeper = inclined_flaw(8);
+  const Flaw steeper = inclined_flaw(8);
   CHECK(single_crack(steeper, steeper.tip(1), at_degrees(-90), BreakMode::tension).type == "anti-wing");
 }
 
 TEST_CASE("cracks: a shear crack from a tip along the flaw is coplanar, across it oblique, by its early direction", "[cracks]") {
-  const FlawLine flaw = inclined_flaw();
+  const Flaw flaw = inclined_flaw();
   const Crack along = single_crack(flaw, flaw.tip(1), at_degrees(45 + 10), BreakMode::shear);
   CHECK(along.origin == "tip");
   CHECK(along.type == "coplanar secondary");
@@ -309,7 +309,7 @@ TEST_CASE("cracks: a shear crack from a tip along the flaw is coplanar, across i
 TEST_CASE("cracks: flaws coalesce at the break that joins them, tip to tip", "[cracks]") {
   // Two horizontal flaws, inner tips at x = ±2 mm; a tensile bridge of ten breaks grows from both tips and
   // meets in the middle; later a wing grows from the left flaw's outer tip.
-  FlawLine left = inclined_flaw(0), right = inclined_flaw(0);
+  Flaw left = inclined_flaw(0), right = inclined_flaw(0);
   left.length = right.length = 8 * mm, left.aperture = right.aperture = 0.5 * mm;
   left.centre = Vec2(-6 * mm, 0), right.centre = Vec2(6 * mm, 0);
   auto bridge = chain(Vec2(-1.8 * mm, 0), at_degrees(0), 10, 0.4 * mm, 0, 0);
@@ -336,12 +336,12 @@ TEST_CASE("cracks: flaws coalesce at the break that joins them, tip to tip", "[c
 
 TEST_CASE("cracks: a chain from a tip to the face of another flaw coalesces them tip-face", "[cracks]") {
   // A vertical flaw 4 mm to the right of the left flaw's inner tip, its tips 4 mm above and below the chain.
-  FlawLine left = inclined_flaw(0), upright = inclined_flaw(90);
+  Flaw left = inclined_flaw(0), upright = inclined_flaw(90);
   left.length = upright.length = 8 * mm, left.aperture = upright.aperture = 0.5 * mm;
   left.centre = Vec2(-6 * mm, 0), upright.centre = Vec2(4 * mm, 0);
   auto micro = chain(Vec2(-1.8 * mm, 0), at_degrees(0), 15, 0.4 * mm, 1, 0, BreakMode::shear);
   for (size_t k = 0; k < micro.size(); k += 2) micro[k].mode = BreakMode::tension;
-  for (const auto& flaws : {std::vector<FlawLine>{left, upright}, std::vector<FlawLine>{upright, left}}) {
+  for (const auto& flaws : {std::vector<Flaw>{left, upright}, std::vector<Flaw>{upright, left}}) {
     const CrackReport r = analyse_cracks(micro, flaws, flaw_options());
     REQUIRE(r.coalescences.size() == 1);
     CHECK(r.coalescences[0].flaw_a == 0);
@@ -354,7 +354,7 @@ TEST_CASE("cracks: a chain from a tip to the face of another flaw coalesces them
 
 TEST_CASE("cracks: sets join through a flaw for coalescence, macro-cracks do not", "[cracks]") {
   // Three flaws in a row; the first bridge joins 0 and 1, the second 1 and 2, so 0 and 2 join with it.
-  std::vector<FlawLine> flaws(3, inclined_flaw(0));
+  std::vector<Flaw> flaws(3, inclined_flaw(0));
   for (size_t f = 0; f < 3; ++f) flaws[f].length = 8 * mm, flaws[f].aperture = 0.5 * mm, flaws[f].centre = Vec2(12 * mm * double(f), 0);
   const auto first = chain(flaws[0].tip(1) + Vec2(0.2 * mm, 0), at_degrees(0), 10, 0.4 * mm, 1, 0, BreakMode::shear);
   const auto second = chain(flaws[1].tip(1) + Vec2(0.2 * mm, 0), at_degrees(0), 10, 0.4 * mm, 20, 100);
