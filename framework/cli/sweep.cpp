@@ -131,14 +131,14 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
   for (Point& pt : points) memory_mb = std::max(memory_mb, check_point(s, pt) / 1e6);
   fs::create_directories(out + "/points");
 
-  std::vector<size_t> todo;
+  std::vector<size_t> to_run;
   for (size_t k = 0; k < points.size(); ++k)
-    if (!is_whole(points[k])) todo.push_back(k);
+    if (!is_whole(points[k])) to_run.push_back(k);
   if (!opt.quiet)
     std::fprintf(stderr, "sweep %s: %zu points, %zu whole already, %zu to run (%d at once)\n", s.name.c_str(), points.size(),
-                 points.size() - todo.size(), todo.size(), opt.jobs);
+                 points.size() - to_run.size(), to_run.size(), opt.jobs);
   std::vector<ChildRun> runs;
-  for (size_t k : todo) {
+  for (size_t k : to_run) {
     std::error_code ec;
     fs::remove_all(points[k].dir, ec);  // a failed or stale point starts afresh
     ChildRun c;
@@ -149,7 +149,7 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
   }
   size_t done = 0;
   auto finished = [&](size_t r, const ChildResult& res) {
-    const Point& pt = points[todo[r]];
+    const Point& pt = points[to_run[r]];
     Json j;
     j["sets"] = pt.sets;
     j["config_hash"] = pt.config_hash;
@@ -161,7 +161,7 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
     write_json(pt.dir + "/point.json", j);
     ++done;
     if (!opt.quiet)
-      std::fprintf(stderr, "sweep %s: [%zu/%zu] %s %s in %.1f s\n", s.name.c_str(), done, todo.size(),
+      std::fprintf(stderr, "sweep %s: [%zu/%zu] %s %s in %.1f s\n", s.name.c_str(), done, to_run.size(),
                    fs::path(pt.dir).filename().c_str(), res.exit_code == 0 ? "done" : ("FAILED: " + res.error).c_str(),
                    res.wall_seconds);
   };
