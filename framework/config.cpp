@@ -220,45 +220,100 @@ void include_law_file(YAML::Node& root, const std::string& scenario_path, Source
   }
 }
 
+// Length of the var name that starts at t[k] (letters, digits, '_', not starting with a digit); 0 if none.
+size_t var_name_length(const std::string& t, size_t k) {
+  size_t n = 0;
+  while (k + n < t.size() && (std::isalnum(static_cast<unsigned char>(t[k + n])) || t[k + n] == '_')) ++n;
+  return (n > 0 && !std::isdigit(static_cast<unsigned char>(t[k]))) ? n : 0;
+}
+
+// The var a whole value names (`$n` or `${n}`), or "" when the value is not exactly one reference.
+std::string whole_reference(const YAML::Node& v) {
+  if (!v.IsScalar()) return "";
+  const std::string& t = v.Scalar();
+  if (t.size() < 2 || t[0] != '$') return "";
+  if (t[1] == '{') {
+    const size_t n = var_name_length(t, 2);
+    return (n > 0 && t.size() == n + 3 && t.back() == '}') ? t.substr(2, n) : "";
+  }
+  const size_t n = var_name_length(t, 1);
+  return (n > 0 && t.size() == n + 1) ? t.substr(1) : "";
+}
+
 // `vars: {confining: 5 MPa}` at the top level, and `$confining` as any value: one number a scenario is
-// about, stated once and varied with --set vars.confining=10MPa (a suite varies it per test).
+// about, stated once and varied with --set vars.confining=10MPa (a suite varies it per test). A whole value
+// `$name` (or `${name}`) takes the var's value, of any type; inside a longer string (`file: chain$n.txt`,
+// `${n}mm`) a reference takes the var's text; `$$` is a literal `$`.
 void substitute_vars(YAML::Node& root, const std::string& path, SourceInfo& src) {
   const YAML::Node vars = root["vars"];
   if (vars.IsDefined() && !vars.IsMap())
     throw ConfigError(path + ":" + std::to_string(vars.Mark().line + 1) + ": vars: expected a map of name: value");
-  auto is_ref = [](const YAML::Node& v) { return v.IsScalar() && v.Scalar().size() > 1 && v.Scalar()[0] == '$'; };
   auto loc = [&](const YAML::Mark& m) { return path + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1); };
   // The value $name stands for; a var may name another var, but not in a cycle.
-  auto resolve = [&](const YAML::Node& use, const std::string& at) {
-    YAML::Node v = use;
+  auto value_of = [&](std::string name, const YAML::Mark& mark, const std::string& at) {
     std::string chain;
     std::vector<std::string> seen;
-    while (is_ref(v)) {
-      const std::string name = v.Scalar().substr(1);
+    YAML::Node v;
+    while (!name.empty()) {
       chain += (chain.empty() ? "$" : " -> $") + name;
       if (std::find(seen.begin(), seen.end(), name) != seen.end())
-        throw ConfigError(loc(use.Mark()) + ": " + at + ": a cycle of vars (" + chain + "), expected a var that has a value");
+        throw ConfigError(loc(mark) + ": " + at + ": a cycle of vars (" + chain + "), expected a var that has a value");
       seen.push_back(name);
       if (!vars.IsDefined() || !vars[name].IsDefined())
-        throw ConfigError(loc(use.Mark()) + ": " + at + ": no variable '" + name + "' in vars");
+        throw ConfigError(loc(mark) + ": " + at + ": no variable '" + name + "' in vars");
       v.reset(vars[name]);
+      name = whole_reference(v);
     }
-    src.from_vars[at] = use.Mark();
+    src.from_vars[at] = mark;
     return YAML::Clone(v);
+  };
+  auto interpolate = [&](const YAML::Node& use, const std::string& at) {
+    const std::string& t = use.Scalar();
+    std::string out;
+    for (size_t k = 0; k < t.size(); ++k) {
+      if (t[k] != '$') {
+        out += t[k];
+        continue;
+      }
+      if (k + 1 < t.size() && t[k + 1] == '$') {
+        out += '$';
+        ++k;
+        continue;
+      }
+      const bool braced = k + 1 < t.size() && t[k + 1] == '{';
+      const size_t start = k + 1 + (braced ? 1 : 0), n = var_name_length(t, start);
+      if (n == 0 || (braced && (start + n >= t.size() || t[start + n] != '}')))
+        throw ConfigError(loc(use.Mark()) + ": " + at + ": '$' must start a var ($name or ${name}); write $$ for a literal $");
+      const std::string name = t.substr(start, n);
+      const YAML::Node v = value_of(name, use.Mark(), at);
+      if (!v.IsScalar())
+        throw ConfigError(loc(use.Mark()) + ": " + at + ": the var '" + name + "' is " + type_name(v) +
+                          "; only a single value can go inside a string");
+      out += v.Scalar();
+      k = start + n - 1 + (braced ? 1 : 0);
+    }
+    return YAML::Node(out);
+  };
+  std::function<void(YAML::Node&, const std::string&)> substitute = [&](YAML::Node& slot, const std::string& at) {
+    if (const std::string name = whole_reference(slot); !name.empty()) slot = value_of(name, slot.Mark(), at);
+    else if (slot.IsScalar() && slot.Scalar().find('$') != std::string::npos) slot = interpolate(slot, at);
   };
   std::function<void(YAML::Node, const std::string&)> walk = [&](YAML::Node n, const std::string& at) {
     if (n.IsMap()) {
       for (auto it = n.begin(); it != n.end(); ++it) {
         const std::string key = it->first.Scalar();
         if (at.empty() && key == "vars") continue;
-        if (is_ref(it->second)) n[key] = resolve(it->second, join_path(at, key));
-        else walk(it->second, join_path(at, key));
+        // A yaml-cpp node is a handle: assigning to the copy rewrites the value in the tree.
+        YAML::Node value = it->second;
+        if (value.IsScalar()) substitute(value, join_path(at, key));
+        else walk(value, join_path(at, key));
       }
     } else if (n.IsSequence()) {
       for (size_t k = 0; k < n.size(); ++k) {
         const std::string here = at + "[" + std::to_string(k) + "]";
-        if (is_ref(n[k])) n[k] = resolve(n[k], here);
-        else walk(n[k], here);
+        YAML::Node item = n[k];
+        if (item.IsScalar()) substitute(item, here);
+        else walk(item, here);
       }
     }
   };

@@ -38,6 +38,8 @@ class Controller {
   // Boundaries that are not walls (grips, a membrane) know what they impose and carry: they write it into
   // the measurements (stress, strain, the load whose peak the stop rule watches) after the walls are measured.
   virtual void annotate(const Scene&, Measures&) const {}
+  // A line for the log once the phase has ended (a clamp's reaction), or "".
+  virtual std::string end_note() const { return ""; }
 };
 
 }  // namespace rockdem

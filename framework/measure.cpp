@@ -255,7 +255,13 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
   double ke = 0, unbalanced = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     ke += 0.5 * p.mass[i] * p.vel[i].squaredNorm() + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
-    unbalanced += p.force[i].norm();
+    // A held component's force is a support's reaction, not an imbalance: counting it, a clamped or gripped
+    // specimen could never reach equilibrium. A disc held in translation but free to turn is balanced only
+    // when its torque is, so that counts instead (as a force at its rim).
+    const uint8_t held = p.fixed[i];
+    if (!held) unbalanced += p.force[i].norm();
+    else if ((held & (fix_x | fix_y)) == (fix_x | fix_y)) unbalanced += held & fix_rotation ? 0.0 : std::abs(p.torque[i]) / p.radius[i];
+    else unbalanced += Vec2(held & fix_x ? 0.0 : p.force[i].x(), held & fix_y ? 0.0 : p.force[i].y()).norm();
   }
   m.kinetic_energy = ke;
   if (sim.contacts->has_bonds()) {

@@ -172,7 +172,16 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
       reason = "max_steps reached before the stop condition";
       out.reached_limit = true;
     }
-    if (hooks.progress && (n & 255) == 0) hooks.progress->update(n, std::clamp(fraction, -1.0, 1.0));
+    if (hooks.progress && (n & 255) == 0) {
+      // A drop after the peak ends the phase sooner than any other stop foresees: the time left is then at
+      // most what they give, and past the peak the line says how far the drop has gone.
+      std::string note;
+      if (stop.peak_drop && peak > 0 && m.load < peak) {
+        const int dropped = int(100 * (1 - m.load / peak)), ends = int(std::lround(100 * *stop.peak_drop));
+        if (dropped > 0) note = "load " + std::to_string(dropped) + " % below its peak (ends at " + std::to_string(ends) + " %)";
+      }
+      hooks.progress->update(n, std::clamp(fraction, -1.0, 1.0), stop.peak_drop.has_value(), note);
+    }
     if (hooks.checkpoint && hooks.checkpoint_every && n % hooks.checkpoint_every == 0 && reason.empty()) {
       PhaseProgress pr{start_step, start_time, ref, peak, {}};
       for (Controller* c : controllers) pr.controller_state.push_back(c->state());
@@ -204,6 +213,8 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
       os << ", axial strain " << out.last.axial_strain << ", stresses (axial, lateral) " << out.last.axial_stress
          << ", " << out.last.lateral_stress << " Pa";
     sim.log.line(os.str());
+    for (Controller* c : controllers)
+      if (std::string note = c->end_note(); !note.empty()) sim.log.line("phase " + phase.name + ": " + note);
     if (out.reached_limit) sim.log.warn("phase " + phase.name + " hit max_steps before its stop condition");
     // Linear contacts are a small-overlap model: past a tenth of a radius the discs' shapes, not the springs,
     // would govern real grains, and the packing's geometry (porosity, branch vectors) is off.

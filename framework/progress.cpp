@@ -28,7 +28,7 @@ void Progress::begin_phase(const std::string& name) {
   if (enabled_ && !tty_) std::fprintf(stderr, "phase %s: started\n", name.c_str());
 }
 
-void Progress::update(uint64_t step, double fraction) {
+void Progress::update(uint64_t step, double fraction, bool at_most, const std::string& note) {
   if (!enabled_) return;
   auto now = std::chrono::steady_clock::now();
   double since_last = std::chrono::duration<double>(now - last_).count();
@@ -42,21 +42,21 @@ void Progress::update(uint64_t step, double fraction) {
     int filled = fraction >= 0 ? int(std::min(1.0, fraction) * width) : 0;
     std::string bar(size_t(filled), '#');
     bar += std::string(size_t(width - filled), fraction >= 0 ? '.' : ' ');
-    std::fprintf(stderr, "\r%-14.14s [%s] %5.1f%%  step %10llu  %9.0f steps/s  left %s   ", phase_.c_str(),
+    std::fprintf(stderr, "\r%-14.14s [%s] %5.1f%%  step %10llu  %9.0f steps/s  left %s%s  %s   ", phase_.c_str(),
                  bar.c_str(), fraction >= 0 ? 100 * fraction : 0.0, (unsigned long long)step, rate,
-                 clock_text(left).c_str());
+                 at_most ? "at most " : "", clock_text(left).c_str(), note.c_str());
   } else {
-    std::fprintf(stderr, "phase %s: step %llu, %.0f steps/s, %s, left %s\n", phase_.c_str(),
+    std::fprintf(stderr, "phase %s: step %llu, %.0f steps/s, %s, left %s%s%s%s\n", phase_.c_str(),
                  (unsigned long long)step, rate,
                  fraction >= 0 ? (std::to_string(int(100 * fraction)) + "%").c_str() : "open-ended",
-                 clock_text(left).c_str());
+                 at_most ? "at most " : "", clock_text(left).c_str(), note.empty() ? "" : ", ", note.c_str());
   }
 }
 
 void Progress::end_phase(uint64_t step, const std::string& reason) {
   if (!enabled_) return;
   double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  if (tty_) std::fprintf(stderr, "\r%120s\r", "");
+  if (tty_) std::fprintf(stderr, "\r%160s\r", "");
   std::fprintf(stderr, "phase %s: %llu steps in %s (%s)\n", phase_.c_str(), (unsigned long long)step,
                clock_text(elapsed).c_str(), reason.c_str());
 }

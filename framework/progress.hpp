@@ -11,8 +11,10 @@ class Progress {
  public:
   explicit Progress(bool enabled);
   void begin_phase(const std::string& name);
-  // fraction in [0, 1] when the stop condition allows an estimate, negative otherwise.
-  void update(uint64_t phase_step, double fraction);
+  // fraction in [0, 1] when the stop condition allows an estimate, negative otherwise. `at_most`: the phase
+  // may end sooner, on a condition no estimate can see coming (a drop after the peak), so the time left is an
+  // upper bound; `note` says how far that condition is.
+  void update(uint64_t phase_step, double fraction, bool at_most = false, const std::string& note = "");
   void end_phase(uint64_t phase_step, const std::string& reason);
   bool enabled() const { return enabled_; }
 

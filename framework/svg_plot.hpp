@@ -3,6 +3,7 @@
 // Enough for the pictures a run leaves (stress–strain curves); opens in any browser.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -84,11 +85,20 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
     if (!std::isfinite(x) || x < xmin || x > xmax) continue;
     s += "<line x1='" + num(px(x)) + "' y1='" + num(T) + "' x2='" + num(px(x)) + "' y2='" + num(B) +
          "' stroke='#888' stroke-dasharray='4,3'/>\n";
-    // Staggered: stage bounds often lie close together.
-    s += "<text x='" + num(px(x) + 3) + "' y='" + num(T + 12 + 11 * double(m % 4)) + "' font-size='10' fill='#555'>" + label + "</text>\n";
+    // Staggered: stage bounds often lie close together. Near the right edge a label reads leftwards, so that
+    // it stays inside the plot.
+    const bool near_right = px(x) > R - 90;
+    s += "<text x='" + num(px(x) + (near_right ? -3 : 3)) + "' y='" + num(T + 12 + 11 * double(m % 4)) + "'" +
+         (near_right ? " text-anchor='end'" : "") + " font-size='10' fill='#555'>" + label + "</text>\n";
   }
+  std::vector<std::pair<double, double>> drawn;  // every plotted point and label, in pixels, to place the legend
+  for (size_t m = 0; m < c.marks.size(); ++m)
+    if (std::isfinite(c.marks[m].first) && c.marks[m].first >= xmin && c.marks[m].first <= xmax)
+      for (double dx = -40; dx <= 40; dx += 10) drawn.push_back({px(c.marks[m].first) + dx, T + 8 + 11 * double(m % 4)});
   for (size_t k = 0; k < c.lines.size(); ++k) {
     const Line& l = c.lines[k];
+    for (size_t q = 0; q < l.x.size(); ++q)
+      if (std::isfinite(l.x[q]) && std::isfinite(l.y[q])) drawn.push_back({px(l.x[q]), py(l.y[q])});
     std::string pts;
     for (size_t q = 0; q < l.x.size(); ++q)
       if (std::isfinite(l.x[q]) && std::isfinite(l.y[q])) pts += num(px(l.x[q])) + "," + num(py(l.y[q])) + " ";
@@ -100,8 +110,6 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
     } else {
       s += "<polyline fill='none' stroke='" + std::string(detail::color(k)) + "' stroke-width='1.5' points='" + pts + "'/>\n";
     }
-    s += "<text x='" + num(R - 10) + "' y='" + num(T + 16 + 14 * double(k)) + "' text-anchor='end' font-size='11' fill='" +
-         detail::color(k) + "'>" + l.name + "</text>\n";
   }
   if (!c.right.empty()) {
     double y2max = 0;
@@ -120,11 +128,35 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
       const Line& l = c.right[k];
       std::string pts;
       for (size_t q = 0; q < l.x.size(); ++q)
-        if (std::isfinite(l.x[q]) && std::isfinite(l.y[q])) pts += num(px(l.x[q])) + "," + num(py2(l.y[q])) + " ";
+        if (std::isfinite(l.x[q]) && std::isfinite(l.y[q])) {
+          pts += num(px(l.x[q])) + "," + num(py2(l.y[q])) + " ";
+          drawn.push_back({px(l.x[q]), py2(l.y[q])});
+        }
       s += "<polyline fill='none' stroke='#555' stroke-dasharray='5,3' stroke-width='1.2' points='" + pts + "'/>\n";
-      s += "<text x='" + num(R - 10) + "' y='" + num(T + 16 + 14 * double(c.lines.size() + k)) + "' text-anchor='end' font-size='11' fill='#555'>" +
-           l.name + " (right axis, dashed)</text>\n";
     }
+  }
+  // The legend, on a white box, in whichever corner of the plot covers the fewest plotted points and labels.
+  std::vector<std::pair<std::string, std::string>> legend;  // text, colour
+  for (size_t k = 0; k < c.lines.size(); ++k) legend.push_back({c.lines[k].name, detail::color(k)});
+  for (const Line& l : c.right) legend.push_back({l.name + " (right axis, dashed)", "#555"});
+  if (!legend.empty()) {
+    size_t longest = 0;
+    for (const auto& [text, colour] : legend) longest = std::max(longest, text.size());
+    const double box_w = 6.2 * double(longest) + 12, box_h = 14 * double(legend.size()) + 8;
+    const double corners[4][2] = {{R - 6 - box_w, T + 4}, {L + 6, T + 4}, {R - 6 - box_w, B - 4 - box_h}, {L + 6, B - 4 - box_h}};
+    size_t best = 0, fewest = SIZE_MAX;
+    for (size_t k = 0; k < 4; ++k) {
+      size_t covered = 0;
+      for (const auto& [x, y] : drawn)
+        covered += x >= corners[k][0] && x <= corners[k][0] + box_w && y >= corners[k][1] && y <= corners[k][1] + box_h;
+      if (covered < fewest) fewest = covered, best = k;
+    }
+    const double left = corners[best][0], top = corners[best][1];
+    s += "<rect x='" + num(left) + "' y='" + num(top) + "' width='" + num(box_w) + "' height='" + num(box_h) +
+         "' fill='white' fill-opacity='0.85' stroke='#ccc'/>\n";
+    for (size_t k = 0; k < legend.size(); ++k)
+      s += "<text x='" + num(left + box_w - 6) + "' y='" + num(top + 16 + 14 * double(k)) + "' text-anchor='end' font-size='11' fill='" +
+           legend[k].second + "'>" + legend[k].first + "</text>\n";
   }
   return s;
 }

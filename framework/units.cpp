@@ -16,20 +16,29 @@ struct UnitDef {
   Dim dim;
 };
 
+// Every SI prefix on every SI unit (TPa, mN, µs, kHz, mrad...); "u" and both Unicode micro signs mean micro.
 const std::unordered_map<std::string, UnitDef>& unit_table() {
   static const std::unordered_map<std::string, UnitDef> table = [] {
+    const std::pair<const char*, double> prefixes[] = {
+        {"Q", 1e30}, {"R", 1e27}, {"Y", 1e24}, {"Z", 1e21}, {"E", 1e18}, {"P", 1e15}, {"T", 1e12}, {"G", 1e9},
+        {"M", 1e6},  {"k", 1e3},  {"h", 1e2},  {"da", 1e1}, {"d", 1e-1}, {"c", 1e-2}, {"m", 1e-3}, {"u", 1e-6},
+        {"\u00b5", 1e-6}, {"\u03bc", 1e-6}, {"n", 1e-9}, {"p", 1e-12}, {"f", 1e-15}, {"a", 1e-18}, {"z", 1e-21},
+        {"y", 1e-24}, {"r", 1e-27}, {"q", 1e-30}};
+    // The gram, not the kilogram, takes the prefixes; its factor is in kilograms.
+    const std::pair<const char*, UnitDef> si[] = {{"m", {1, length}}, {"g", {1e-3, mass}}, {"s", {1, time}},
+                                                  {"Hz", {1, rate}},  {"N", {1, force}},   {"Pa", {1, stress}},
+                                                  {"J", {1, energy}}, {"W", {1, energy * rate}}, {"rad", {1, angle}}};
     std::unordered_map<std::string, UnitDef> t;
-    const double deg = std::numbers::pi / 180.0;
-    t["m"] = {1, length};      t["km"] = {1e3, length};   t["cm"] = {1e-2, length};
-    t["mm"] = {1e-3, length};  t["um"] = {1e-6, length};  t["nm"] = {1e-9, length};
-    t["kg"] = {1, mass};       t["g"] = {1e-3, mass};     t["t"] = {1e3, mass};
-    t["s"] = {1, time};        t["ms"] = {1e-3, time};    t["us"] = {1e-6, time};
-    t["ns"] = {1e-9, time};    t["min"] = {60, time};     t["h"] = {3600, time};
-    t["Hz"] = {1, rate};       t["kHz"] = {1e3, rate};
-    t["N"] = {1, force};       t["kN"] = {1e3, force};    t["MN"] = {1e6, force};  t["GN"] = {1e9, force};
-    t["Pa"] = {1, stress};     t["kPa"] = {1e3, stress};  t["MPa"] = {1e6, stress}; t["GPa"] = {1e9, stress};
-    t["J"] = {1, energy};      t["kJ"] = {1e3, energy};
-    t["rad"] = {1, angle};     t["deg"] = {deg, angle};
+    for (const auto& [name, def] : si) {
+      t[name] = def;
+      for (const auto& [prefix, factor] : prefixes) t[std::string(prefix) + name] = {factor * def.factor, def.dim};
+    }
+    // Units outside SI that the field uses, without prefixes.
+    t["t"] = {1e3, mass};
+    t["min"] = {60, time};
+    t["h"] = {3600, time};
+    t["deg"] = {std::numbers::pi / 180.0, angle};
+    t["bar"] = {1e5, stress};
     return t;
   }();
   return table;

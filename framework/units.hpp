@@ -27,6 +27,8 @@ inline constexpr Dim stress{1, -1, -2, 0};              // Pa
 inline constexpr Dim density{1, -3, 0, 0};              // kg/m^3
 inline constexpr Dim stiffness{1, 0, -2, 0};            // N/m
 inline constexpr Dim energy{1, 2, -2, 0};               // J
+inline constexpr Dim angular_velocity{0, 0, -1, 1};     // rad/s
+inline constexpr Dim moment{1, 2, -2, 0};               // N*m (the dimension of energy, named for what it is)
 
 // SI name of a dimension, for messages and parameter tables ("Pa", "N/m", "m/s", "-").
 std::string si_name(const Dim& d);

@@ -1,5 +1,6 @@
-// `from_file`: particles read from a text or CSV file of x, y, r (other columns named and ignored), so that
-// a packing made elsewhere — or shared with another code — can be run as it is.
+// `from_file`: particles read from a text or CSV file of x, y, r, and optionally their velocities vx, vy and
+// omega (other columns named and ignored), so that a packing made elsewhere — or shared with another code,
+// or a state to start an impact from — can be run as it is.
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,7 @@ namespace {
 
 struct Disc {
   double x, y, r;
+  double vx = 0, vy = 0, omega = 0;
 };
 
 class FromFile final : public Packer {
@@ -25,7 +27,11 @@ class FromFile final : public Packer {
 
   void pack(Simulation& sim, const BuildContext& ctx, Progress*) override {
     Particles& p = sim.scene.particles;
-    for (const Disc& d : discs_) p.add(Vec2(d.x, d.y), d.r);
+    for (const Disc& d : discs_) {
+      p.add(Vec2(d.x, d.y), d.r);
+      p.vel.back() = Vec2(d.vx, d.vy);
+      p.omega.back() = d.omega;
+    }
     assign_masses(p, ctx.material, ctx.thickness);
     if (walls_ != "none") {
       double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
@@ -61,13 +67,14 @@ std::vector<Disc> read_discs(const Params& p, const BuildContext& ctx) {
   std::ifstream in(path);
   if (!in) where.fail("cannot open particle file '" + path + "'");
   std::vector<std::string> columns = p.list("columns");
-  const double scale = p.num("length_unit");
+  const double scale = p.num("length_unit"), vscale = p.num("velocity_unit"), wscale = p.num("angular_velocity_unit");
   auto index_of = [&](const std::string& c) {
     for (size_t k = 0; k < columns.size(); ++k)
       if (columns[k] == c) return int(k);
     return -1;
   };
   int ix = index_of("x"), iy = index_of("y"), ir = index_of("r");
+  int ivx = index_of("vx"), ivy = index_of("vy"), iw = index_of("omega");
   if (ix < 0 || iy < 0 || ir < 0) p.node("columns").fail("the columns must include x, y and r");
   std::vector<Disc> out;
   std::string line;
@@ -94,6 +101,7 @@ std::vector<Disc> read_discs(const Params& p, const BuildContext& ctx) {
     if (!numeric && !header_seen && out.empty()) {  // a CSV header names the columns
       columns = tokens;
       ix = index_of("x"), iy = index_of("y"), ir = index_of("r");
+      ivx = index_of("vx"), ivy = index_of("vy"), iw = index_of("omega");
       if (ix < 0 || iy < 0 || ir < 0)
         throw ConfigError(path + ":" + std::to_string(lineno) + ": header must name columns x, y and r");
       header_seen = true;
@@ -107,8 +115,13 @@ std::vector<Disc> read_discs(const Params& p, const BuildContext& ctx) {
                           return s;
                         }() + ")");
     Disc d{values[ix] * scale, values[iy] * scale, values[ir] * scale};
+    if (ivx >= 0) d.vx = values[ivx] * vscale;
+    if (ivy >= 0) d.vy = values[ivy] * vscale;
+    if (iw >= 0) d.omega = values[iw] * wscale;
     if (!(d.r > 0) || !std::isfinite(d.x) || !std::isfinite(d.y))
       throw ConfigError(path + ":" + std::to_string(lineno) + ": radius must be positive and positions finite");
+    if (!std::isfinite(d.vx) || !std::isfinite(d.vy) || !std::isfinite(d.omega))
+      throw ConfigError(path + ":" + std::to_string(lineno) + ": velocities must be finite");
     out.push_back(d);
   }
   if (out.empty()) where.fail("particle file '" + path + "' holds no particles");
@@ -120,14 +133,16 @@ std::vector<Disc> read_discs(const Params& p, const BuildContext& ctx) {
 void register_from_file(Catalog& c) {
   ParamTable t;
   t.string("file", "text or CSV file, one particle per line (relative to the scenario's folder)");
-  t.string_list("columns", "column names; x, y and r are used, others ignored (a CSV header overrides)").def_list({"x", "y", "r"});
+  t.string_list("columns", "column names; x, y, r and the optional vx, vy, omega are used, others ignored (a CSV header overrides)").def_list({"x", "y", "r"});
   t.number("length_unit", units::length, "length of one unit in the file").def(1.0).above(0);
+  t.number("velocity_unit", units::velocity, "velocity of one unit in the file's vx and vy columns").def(1.0).above(0);
+  t.number("angular_velocity_unit", units::angular_velocity, "angular velocity of one unit in the file's omega column (counter-clockwise)").def(1.0).above(0);
   t.choice("walls", {"box", "platens", "none"}, "box: four walls around the particles (or the bounds given); platens: bottom and top only").def("box");
   t.number("x_min", units::length, "left wall position (default: particle extent)").optional();
   t.number("x_max", units::length, "right wall position").optional();
   t.number("y_min", units::length, "bottom wall position").optional();
   t.number("y_max", units::length, "top wall position").optional();
-  c.packers.add({"from_file", "particles from a file of x, y, r", t,
+  c.packers.add({"from_file", "particles from a file of x, y, r (and vx, vy, omega)", t,
                  [](const Params& p, const BuildContext& ctx) -> std::unique_ptr<Packer> {
                    std::optional<double> box[4];
                    const char* keys[4] = {"x_min", "x_max", "y_min", "y_max"};

@@ -1,4 +1,5 @@
 #include "components/recorders/crack_section.hpp"
+#include "components/recorders/outline.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,8 +27,8 @@ double stress_at(const std::vector<double>& time, const std::vector<double>& str
   return stress[k - 1] + w * (stress[k] - stress[k - 1]);
 }
 
-// A crack map: the discs (final positions), the flaws, each micro-crack across its contact point (blue
-// opening, red shear), the macro-cracks' paths numbered with their type, and a 10 mm scale bar. Breaks after
+// A crack map: the discs (final positions), the specimen's outline, the flaws, each micro-crack across its contact point (blue
+// opening, red shear), the macro-cracks' paths numbered with their type, and a scale bar. Breaks after
 // `until` (time) are left out, so that maps at the marked stresses show the cracks in sequence.
 std::string crack_map(const Simulation& sim, const std::vector<analysis::MicroCrack>& micro,
                       const std::vector<double>& micro_time, const analysis::CrackReport& rep, double until,
@@ -48,7 +49,9 @@ std::string crack_map(const Simulation& sim, const std::vector<analysis::MicroCr
     << title << "</text>\n<g fill='none' stroke='#ccc' stroke-width='0.5'>\n";
   for (size_t i = 0; i < p.size(); ++i)
     o << "<circle cx='" << X(p.pos[i].x()) << "' cy='" << Y(p.pos[i].y()) << "' r='" << p.radius[i] * scale << "'/>\n";
-  o << "</g>\n";
+  o << "</g>\n<polygon fill='none' stroke='#444' stroke-width='1' points='";
+  for (const Vec2& q : specimen_outline(p)) o << X(q.x()) << "," << Y(q.y()) << " ";
+  o << "'/>\n";
   for (const Flaw& f : sim.scene.flaws) {
     const Vec2 a = f.tip(0), b = f.tip(1);
     o << "<line x1='" << X(a.x()) << "' y1='" << Y(a.y()) << "' x2='" << X(b.x()) << "' y2='" << Y(b.y()) << "' stroke='#555' "
@@ -69,9 +72,9 @@ std::string crack_map(const Simulation& sim, const std::vector<analysis::MicroCr
     if (micro_time[c.members.front()] > until) continue;
     o << "<text x='" << X(c.start_point.x()) + 4 << "' y='" << Y(c.start_point.y()) - 4 << "'>" << c.id << " " << c.type << "</text>\n";
   }
-  const double bar = 0.01 * scale;
+  const double bar_length = scale_bar_length(hi.x() - lo.x()), bar = bar_length * scale;
   o << "</g>\n<line x1='10' y1='" << height + 50 << "' x2='" << 10 + bar << "' y2='" << height + 50
-    << "' stroke='#000' stroke-width='3'/>\n<text x='10' y='" << height + 66 << "' font-size='11'>10 mm</text>\n"
+    << "' stroke='#000' stroke-width='3'/>\n<text x='10' y='" << height + 66 << "' font-size='11'>" << scale_bar_label(bar_length) << "</text>\n"
     << "<text x='" << 30 + bar << "' y='" << height + 54 << "' font-size='11'><tspan fill='#1f77b4'>opening</tspan> / "
     << "<tspan fill='#d62728'>shear</tspan> micro-cracks</text>\n<text x='" << 30 + bar << "' y='" << height + 68
     << "' font-size='11'>faint: in no macro-crack; grey band: flaw</text>\n</svg>\n";

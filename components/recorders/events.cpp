@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "components/recorders/outline.hpp"
 #include "framework/csv.hpp"
 #include "framework/file_io.hpp"
 #include "framework/recorder.hpp"
@@ -55,7 +56,9 @@ class Events final : public Recorder {
       << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n<g fill='none' stroke='#bbb' stroke-width='0.5'>\n";
     for (size_t i = 0; i < p.size(); ++i)
       o << "<circle cx='" << X(p.pos[i].x()) << "' cy='" << Y(p.pos[i].y()) << "' r='" << p.radius[i] * scale << "'/>\n";
-    o << "</g>\n<g stroke-width='2'>\n";
+    o << "</g>\n<polygon fill='none' stroke='#444' stroke-width='1' points='";
+    for (const Vec2& q : specimen_outline(p)) o << X(q.x()) << "," << Y(q.y()) << " ";
+    o << "'/>\n<g stroke-width='2'>\n";
     for (const BondEvent& e : sim.events) {
       const double half = 0.5 * std::min(p.radius[e.i], p.radius[e.j]);
       const Vec2 t = perp(e.normal) * half, a = e.point - t, b = e.point + t;
@@ -70,7 +73,10 @@ class Events final : public Recorder {
         << break_modes[k].name << " " << count[k] << "</text>\n";
       x += 120;
     }
-    o << "</svg>\n";
+    const double bar_length = scale_bar_length(hi.x() - lo.x()), bar = bar_length * scale;
+    // A bar, not a line: every <line> of this map is a break.
+    o << "<rect x='" << width - 20 - bar << "' y='" << height + 29 << "' width='" << bar << "' height='3' fill='#000'/>\n<text x='" << width - 20 << "' y='" << height + 20
+      << "' text-anchor='end' font-size='11'>" << scale_bar_label(bar_length) << "</text>\n</svg>\n";
     write_whole(dir_ + "/crack_map.svg", o.str());
   }
 

@@ -15,6 +15,7 @@
 #include "components/analysis/report_keys.hpp"
 #include "components/recorders/admissibility_section.hpp"
 #include "components/recorders/crack_section.hpp"
+#include "components/recorders/report_picture.hpp"
 #include "framework/csv.hpp"
 #include "framework/file_io.hpp"
 #include "framework/json.hpp"
@@ -25,6 +26,14 @@
 namespace rockdem {
 
 namespace {
+
+// Every figure of report.md to four significant digits, as the table's own numbers are printed.
+std::string four_digits(double v) {
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
+}
 
 namespace key = report_keys;
 
@@ -182,15 +191,24 @@ class Report final : public Recorder {
     md << "| E | " << e.young_modulus / 1e9 << " GPa |\n| ν | " << e.poisson_ratio << " |\n| "
        << (unconfined ? "UCS" : "peak stress σ1") << " | " << mk.peak / 1e6 << " MPa |\n| σ_cc | " << mk.sigma_cc / 1e6
        << " MPa |\n| σ_ci (crack volumetric strain) | "
-       << (mk.sigma_ci_strain >= 0 ? std::to_string(mk.sigma_ci_strain / 1e6) + " MPa" : "not seen (no departure before the peak)")
+       << (mk.sigma_ci_strain >= 0 ? four_digits(mk.sigma_ci_strain / 1e6) + " MPa" : "not seen (no departure before the peak)")
        << " |\n| σ_ci (onset of bond breakage) | "
-       << (mk.sigma_ci_cracks >= 0 ? std::to_string(mk.sigma_ci_cracks / 1e6) + " MPa" : "-")
+       << (mk.sigma_ci_cracks >= 0 ? four_digits(mk.sigma_ci_cracks / 1e6) + " MPa" : "-")
        << " |\n| σ_cd (volumetric strain reversal) | " << mk.sigma_cd / 1e6 << " MPa |\n| confining stress σ3 | "
        << confining_ / 1e6 << " MPa |\n| top / bottom platen stress at the peak (quasi-static check) | " << platen_ratio_[ip]
        << " |\n\nE and ν: " << e.rule << ".\n\n| stage | stress from–to (MPa) | axial strain from–to |\n|---|---|---|\n";
     for (const auto& s : mk.stages)
       md << "| " << s.name << " | " << s.stress_from / 1e6 << " – " << s.stress_to / 1e6 << " | " << s.strain_from << " – "
          << s.strain_to << " |\n";
+    // A zero-width closure stage is the physics of a bonded specimen, not a failed measurement: say so.
+    if (!mk.stages.empty() && mk.stages[0].strain_to == mk.stages[0].strain_from) {
+      md << "\nCrack closure has zero width: the curve is as stiff as E from its first point";
+      if (!unconfined)
+        md << ", which is at σ1 = σ3 = " << confining_ / 1e6 << " MPa (the confining stress the specimen was brought to "
+           << "before the axial loading, so σ_cc reads as σ3)";
+      md << ". A bonded specimen has no open micro-cracks or pores for the load to close, which is what the lab's "
+            "closure stage is.\n";
+    }
     measurements(json, md, mk);
     md << "\n![stress–strain curves and bond breaks](report.svg)\n";
     write_picture(&mk, "axial stress [MPa]");
@@ -203,7 +221,7 @@ class Report final : public Recorder {
     const std::vector<std::string> flags = analysis::curve_flags(curve_, mk, mod);
     auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(); };
     auto shown = [](double v, double scale, const char* unit) {
-      return std::isfinite(v) ? std::to_string(v / scale) + unit : std::string("–");
+      return std::isfinite(v) ? four_digits(v / scale) + unit : std::string("–");
     };
     double e_in = std::nan(""), nu_in = std::nan("");
     std::string interior_note = "not measured (fewer than " + std::to_string(interior_min_discs) + " interior discs)";
@@ -231,7 +249,7 @@ class Report final : public Recorder {
     for (const auto& f : flags) fl.push_back(f), listed += (listed.empty() ? "" : ", ") + f;
     const long dip = analysis::second_peak_dip(curve_, mod);
     json[key::second_peak_dip_stress] = dip >= 0 ? Json(curve_.axial_stress[size_t(dip)]) : Json();
-    if (dip >= 0) listed += " (the tangent first dips at " + std::to_string(curve_.axial_stress[size_t(dip)] / 1e6) + " MPa)";
+    if (dip >= 0) listed += " (the tangent first dips at " + four_digits(curve_.axial_stress[size_t(dip)] / 1e6) + " MPa)";
     for (const auto& st : mk.stages)
       if (st.strain_to == st.strain_from) listed += "; zero width: " + st.name;
     auto row = [&md](const std::string& label, const std::string& value) { md << "| " << label << " | " << value << " |\n"; };
@@ -364,40 +382,9 @@ class Report final : public Recorder {
     started_ = !curve_.axial_stress.empty();
   }
 
-  // Stress against axial, lateral and volumetric strain (in compression also the interior strains), the cumulative
-  // bond breaks against the axial strain on a second axis, the stage bounds marked (compression).
   void write_picture(const analysis::Marked* mk, const std::string& stress_label) const {
-    svg::Chart curves{"stress against strain, bond breaks", std::string("strain [%] (") + (test_ == Test::tension ? "extension" : "compression") + " positive)",
-                      stress_label, {}, {}, "cumulative bond breaks", {}};
-    svg::Line ax{"axial", {}, {}}, lat{"lateral", {}, {}}, vol{"volumetric", {}, {}}, br{"bond breaks", {}, {}};
-    for (size_t k = 0; k < curve_.axial_stress.size(); ++k) {
-      const double s = curve_.axial_stress[k] / 1e6;
-      ax.x.push_back(100 * curve_.axial_strain[k]), ax.y.push_back(s);
-      lat.x.push_back(100 * curve_.lateral_strain[k]), lat.y.push_back(s);
-      vol.x.push_back(100 * (curve_.axial_strain[k] + curve_.lateral_strain[k])), vol.y.push_back(s);
-      br.x.push_back(100 * curve_.axial_strain[k]), br.y.push_back(curve_.cracks[k]);
-    }
-    curves.lines = {ax, lat, vol};
-    // The interior strain beside the boundary's, where it was measured at every point.
-    const auto& ia = curve_.interior_axial_strain;
-    const auto& il = curve_.interior_lateral_strain;
-    if (test_ == Test::compression && ia.size() == curve_.axial_stress.size() && il.size() == ia.size() &&
-        std::all_of(ia.begin(), ia.end(), [](double v) { return std::isfinite(v); }) &&
-        std::all_of(il.begin(), il.end(), [](double v) { return std::isfinite(v); })) {
-      svg::Line iax{"axial, interior", {}, {}}, ilat{"lateral, interior", {}, {}};
-      for (size_t k = 0; k < ia.size(); ++k) {
-        iax.x.push_back(100 * ia[k]), iax.y.push_back(ax.y[k]);
-        ilat.x.push_back(100 * il[k]), ilat.y.push_back(ax.y[k]);
-      }
-      curves.lines.push_back(iax), curves.lines.push_back(ilat);
-    }
-    if (test_ == Test::brazilian) curves.lines = {ax};
-    curves.right = {br};
-    if (mk) {
-      const char* names[4] = {"σcc", "σci", "σcd", "peak"};
-      for (int k = 0; k < 4; ++k) curves.marks.push_back({100 * mk->stages[size_t(k)].strain_to, names[k]});
-    }
-    write_whole(dir_ + "/report.svg", svg::document({curves}, 720, 420));
+    write_whole(dir_ + "/report.svg", report_picture(curve_, mk, stress_label, test_ == Test::compression, test_ == Test::tension,
+                                                      test_ == Test::brazilian));
   }
 
   std::string phase_;

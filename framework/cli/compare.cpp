@@ -169,12 +169,20 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
   for (size_t t = 0; t < per_law[0].size(); ++t) {
     const std::string kind = test_kind(per_law[0][t].report);
     svg::Chart c{per_law[0][t].name, "axial strain [%]", kind == "compression" ? "axial stress [MPa]" : "stress [MPa]", {}, {}};
+    // Under compression the lateral and volumetric strains show what the axial curve hides: dilatancy, the
+    // crack damage stress at the volumetric reversal, a split specimen's spread.
+    svg::Chart sides{per_law[0][t].name + ": lateral and volumetric", "strain [%] (lateral < 0: widening)", "axial stress [MPa]", {}, {}};
     for (size_t k = 0; k < laws.size(); ++k) {
       if (!per_law[k][t].error.empty()) continue;
       const CurvePoints cp = read_curve(per_law[k][t].dir);
       c.lines.push_back({laws[k], cp.strain, cp.stress});
+      std::vector<double> volumetric(cp.strain.size());
+      for (size_t i = 0; i < volumetric.size(); ++i) volumetric[i] = cp.strain[i] + cp.lateral[i];
+      sides.lines.push_back({laws[k] + " lateral", cp.lateral, cp.stress});
+      sides.lines.push_back({laws[k] + " volumetric", volumetric, cp.stress});
     }
     charts.push_back(c);
+    if (kind == "compression" && !sides.lines.empty()) charts.push_back(sides);
   }
   write_whole(opt.out_dir + "/compare.svg", svg::document(charts));
   std::ostringstream cracks;

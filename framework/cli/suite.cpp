@@ -159,8 +159,10 @@ CurvePoints read_curve(const std::string& dir) {
     std::getline(ls, b, ',');
     std::getline(ls, s, ',');
     try {
-      c.strain.push_back(100 * std::stod(a));
-      c.stress.push_back(std::stod(s) / 1e6);
+      const double axial = 100 * std::stod(a), lateral = 100 * std::stod(b), stress = std::stod(s) / 1e6;
+      c.strain.push_back(axial);
+      c.lateral.push_back(lateral);
+      c.stress.push_back(stress);
     } catch (...) {
       break;
     }

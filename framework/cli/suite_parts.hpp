@@ -53,7 +53,7 @@ std::string flags_text(const Json& report);
 
 // A test's analysed curve (curve.csv): strain in %, stress in MPa.
 struct CurvePoints {
-  std::vector<double> strain, stress;
+  std::vector<double> strain, lateral, stress;  // axial and lateral strain in %, stress in MPa
 };
 CurvePoints read_curve(const std::string& dir);
 std::string test_kind(const Json& report);

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <regex>
 #include <numbers>
 
 #include "support.hpp"
@@ -154,6 +155,14 @@ TEST_CASE("report: a bonded uniaxial test reports ordered marked stresses, its b
   REQUIRE(rep["stages"].size() == 5);
   for (size_t k = 1; k < 5; ++k) CHECK(rep["stages"][k]["stress_from"].as<double>() == rep["stages"][k - 1]["stress_to"].as<double>());
   for (const char* f : {"report.md", "report.svg", "curve.csv", "events.csv", "crack_map.svg"}) CHECK(std::filesystem::exists(out + "/" + f));
+  // Every figure of report.md to four significant digits: nothing like "114.487834 MPa".
+  const std::string md = test::read_text(out + "/report.md");
+  std::smatch long_number;
+  const bool found = std::regex_search(md, long_number, std::regex("[1-9][0-9]*\\.[0-9]{4,}"));
+  INFO("in report.md: " << long_number.str());
+  CHECK_FALSE(found);
+  // A bonded specimen's closure stage has zero width, and the report says why.
+  CHECK_THAT(md, Catch::Contains("Crack closure has zero width"));
   // The crack map draws one crack per event.
   const std::string map = test::read_text(out + "/crack_map.svg");
   size_t lines = 0;
@@ -290,4 +299,8 @@ TEST_CASE("compare: a single biaxial test tables every figure of its report, law
     CHECK(f["bonds_broken.shear"].as<double>() == rep["bonds_broken"]["shear"].as<double>());
   }
   CHECK_THAT(test::read_text(out + "/compare.md"), Catch::Contains("| `sigma_cd` |"));
+  // The picture overlays the lateral and volumetric curves of both laws beside the axial ones.
+  const std::string svg = test::read_text(out + "/compare.svg");
+  CHECK_THAT(svg, Catch::Contains("biaxial: lateral and volumetric") && Catch::Contains(">jiang_bond lateral<") &&
+                      Catch::Contains(">parallel_bond volumetric<"));
 }

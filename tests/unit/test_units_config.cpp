@@ -30,6 +30,71 @@ TEST_CASE("units: quantities convert to SI and carry their dimension", "[units]"
   CHECK_THROWS_AS(units::parse("MPa", has_unit), std::invalid_argument);
 }
 
+TEST_CASE("units: every SI prefix on every SI unit, the micro sign, and the field's units outside SI", "[units]") {
+  bool has_unit = false;
+  const std::pair<const char*, double> prefixes[] = {{"Q", 1e30}, {"R", 1e27}, {"Y", 1e24}, {"Z", 1e21}, {"E", 1e18}, {"P", 1e15},
+                                                     {"T", 1e12}, {"G", 1e9},  {"M", 1e6},  {"k", 1e3},  {"h", 1e2},  {"da", 10},
+                                                     {"d", 0.1},  {"c", 1e-2}, {"m", 1e-3}, {"u", 1e-6}, {"\u00b5", 1e-6}, {"\u03bc", 1e-6},
+                                                     {"n", 1e-9}, {"p", 1e-12}, {"f", 1e-15}, {"a", 1e-18}, {"z", 1e-21}, {"y", 1e-24},
+                                                     {"r", 1e-27}, {"q", 1e-30}};
+  const std::pair<const char*, units::Dim> si[] = {{"m", units::length}, {"s", units::time}, {"Hz", units::rate}, {"N", units::force},
+                                                   {"Pa", units::stress}, {"J", units::energy}, {"rad", units::angle}};
+  for (const auto& [unit, dim] : si)
+    for (const auto& [prefix, factor] : prefixes) {
+      const std::string text = std::string("2 ") + prefix + unit;
+      INFO(text);
+      const auto q = units::parse(text, has_unit);
+      CHECK(q.value == Approx(2 * factor));
+      CHECK(q.dim == dim);
+    }
+  // The gram takes the prefixes and the kilogram is the SI unit.
+  CHECK(units::parse("3 kg", has_unit).value == 3);
+  CHECK(units::parse("3 mg", has_unit).value == Approx(3e-6));
+  CHECK(units::parse("3 Mg", has_unit).value == Approx(3e3));
+  CHECK(units::parse("1 TPa", has_unit).value == Approx(1e12));
+  CHECK(units::parse("5 kN*mm", has_unit).value == Approx(5));
+  CHECK(units::parse("2 bar", has_unit).value == Approx(2e5));
+  CHECK(units::parse("1.5 h", has_unit).value == Approx(5400));
+  CHECK(units::parse("1 t/m^3", has_unit).dim == units::density);
+  CHECK(units::parse("2 rad/s", has_unit).dim == units::angular_velocity);
+  CHECK_THROWS_AS(units::parse("1 kdeg", has_unit), std::invalid_argument);  // no prefixes outside SI
+  CHECK_THROWS_AS(units::parse("1 XPa", has_unit), std::invalid_argument);
+}
+
+TEST_CASE("vars: $name inside a string takes the var's text; a whole $name its value; $$ is a dollar", "[config]") {
+  const std::string dir = test::temp_dir("vars_in_strings");
+  std::filesystem::create_directories(dir);
+  test::write_text(dir + "/s.yaml", R"(vars: {n: 12, chain: beam, size: 2 mm, alias: $size, list: [1, 2]}
+file: chain$n.txt
+name: ${chain}_${n}_of_$size
+price: $$5 and $$n
+radius: $alias
+many: [$n, "r=${n}mm"]
+)");
+  const ConfigNode root = ConfigTree::load_file(dir + "/s.yaml");
+  CHECK(root.child("file").as_string() == "chain12.txt");
+  CHECK(root.child("name").as_string() == "beam_12_of_2 mm");
+  CHECK(root.child("price").as_string() == "$5 and $n");
+  CHECK(root.child("radius").as_number(units::length) == Approx(2e-3));
+  CHECK(root.child("many").at(0).as_integer() == 12);
+  CHECK(root.child("many").at(1).as_string() == "r=12mm");
+  const std::pair<const char*, const char*> bad[] = {
+      {"file: chain$m.txt", "no variable 'm' in vars"},
+      {"file: a$list", "the var 'list' is a list; only a single value can go inside a string"},
+      {"file: cost 5$", "'$' must start a var"},
+      {"file: ${n", "'$' must start a var"}};
+  for (const auto& [line, message] : bad) {
+    INFO(line);
+    test::write_text(dir + "/bad.yaml", std::string("vars: {n: 1, list: [1, 2]}\n") + line + "\n");
+    try {
+      ConfigTree::load_file(dir + "/bad.yaml");
+      FAIL("accepted");
+    } catch (const ConfigError& e) {
+      CHECK_THAT(e.what(), Catch::StartsWith(dir + "/bad.yaml:2:") && Catch::Contains("file: ") && Catch::Contains(message));
+    }
+  }
+}
+
 TEST_CASE("config: a table fills defaults into the tree and rejects what it does not know", "[config]") {
   ParamTable t;
   t.number("stress", units::stress, "a stress").above(0);
