@@ -1,7 +1,5 @@
 #include "framework/hdf5_io.hpp"
 
-#include <hdf5.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -10,146 +8,11 @@
 
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
+#include "framework/hdf5_file.hpp"
 
 namespace rockdem {
 
 namespace {
-
-struct H5Error : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// The errno an HDF5 failure came from, found in its error stack ("errno = 28, error message = ..."), or 0.
-herr_t find_errno(unsigned, const H5E_error2_t* e, void* out) {
-  const char* at = e->desc ? std::strstr(e->desc, "errno = ") : nullptr;
-  if (at && *static_cast<int*>(out) == 0) *static_cast<int*>(out) = std::atoi(at + 8);
-  return 0;
-}
-
-// "cannot write dataset x: disk full (No space left on device)" when the stack names the system's cause.
-std::string h5_cause(const std::string& what) {
-  int err = 0;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, find_errno, &err);
-  H5Eclear2(H5E_DEFAULT);
-  return err ? what + ": " + io_cause(err) : what;
-}
-
-// Every identifier closed on every path: an identifier left open when an error unwinds keeps the file open
-// until HDF5's exit handler, which then writes into a failed file.
-struct Hid {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~Hid() {
-    if (id >= 0) close(id);
-  }
-};
-
-class H5File {
- public:
-  H5File(const std::string& path, bool write) {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not stderr noise
-    Hid fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
-    H5Pset_fclose_degree(fapl.id, H5F_CLOSE_STRONG);
-    if (write) {
-      // No object timestamps: identical runs give identical bytes.
-      Hid fcpl{H5Pcreate(H5P_FILE_CREATE), H5Pclose};
-      H5Pset_obj_track_times(fcpl.id, false);
-      id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id, fapl.id);
-    } else {
-      id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id);
-    }
-    if (id_ < 0) throw H5Error(h5_cause("cannot " + std::string(write ? "create" : "open") + " HDF5 file"));
-    ocpl_ = H5Pcreate(H5P_GROUP_CREATE);
-    dcpl_ = H5Pcreate(H5P_DATASET_CREATE);
-    H5Pset_obj_track_times(ocpl_, false);
-    H5Pset_obj_track_times(dcpl_, false);
-  }
-  ~H5File() {
-    H5Pclose(ocpl_);
-    H5Pclose(dcpl_);
-    if (id_ >= 0) H5Fclose(id_);
-  }
-  hid_t id() const { return id_; }
-  // Closes the file, checked: HDF5 writes its metadata here, so a full disk often shows up only now.
-  void close() {
-    const herr_t rc = H5Fclose(id_);
-    id_ = -1;
-    if (rc < 0) throw H5Error(h5_cause("cannot close the file"));
-  }
-
-  void group(const std::string& name) {
-    Hid g{H5Gcreate2(id_, name.c_str(), H5P_DEFAULT, ocpl_, H5P_DEFAULT), H5Gclose};
-    if (g.id < 0) throw H5Error(h5_cause("cannot create group " + name));
-  }
-
-  template <class T>
-  void write(const std::string& name, const T* data, size_t rows, size_t cols = 1) {
-    hsize_t dims[2] = {rows, cols};
-    Hid space{H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose};
-    Hid set{H5Dcreate2(id_, name.c_str(), type<T>(), space.id, H5P_DEFAULT, dcpl_, H5P_DEFAULT), H5Dclose};
-    if (set.id < 0) throw H5Error(h5_cause("cannot create dataset " + name));
-    if (rows * cols > 0 && H5Dwrite(set.id, type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-      throw H5Error(h5_cause("cannot write dataset " + name));
-  }
-
-  template <class T>
-  std::vector<T> read(const std::string& name, size_t cols = 1) const {
-    Hid set{H5Dopen2(id_, name.c_str(), H5P_DEFAULT), H5Dclose};
-    if (set.id < 0) throw H5Error("missing dataset " + name);
-    Hid space{H5Dget_space(set.id), H5Sclose};
-    const hssize_t n = H5Sget_simple_extent_npoints(space.id);
-    if (n < 0) throw H5Error("dataset " + name + " has no extent");
-    std::vector<T> out(static_cast<size_t>(n));
-    if (n > 0 && H5Dread(set.id, type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-      throw H5Error("cannot read dataset " + name);
-    if (cols > 1 && out.size() % cols != 0) throw H5Error("dataset " + name + " has the wrong shape");
-    return out;
-  }
-
-  bool exists(const std::string& name) const { return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0; }
-
-  void attr(const std::string& obj, const std::string& name, double v) {
-    Hid space{H5Screate(H5S_SCALAR), H5Sclose};
-    Hid a{H5Acreate_by_name(id_, obj.c_str(), name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-    if (a.id < 0 || H5Awrite(a.id, H5T_NATIVE_DOUBLE, &v) < 0) throw H5Error(h5_cause("cannot write attribute " + obj + "/" + name));
-  }
-  void attr(const std::string& obj, const std::string& name, const std::string& v) {
-    Hid t{H5Tcopy(H5T_C_S1), H5Tclose};
-    H5Tset_size(t.id, v.size() + 1);
-    Hid space{H5Screate(H5S_SCALAR), H5Sclose};
-    Hid a{H5Acreate_by_name(id_, obj.c_str(), name.c_str(), t.id, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-    if (a.id < 0 || H5Awrite(a.id, t.id, v.c_str()) < 0) throw H5Error(h5_cause("cannot write attribute " + obj + "/" + name));
-  }
-  double attr_double(const std::string& obj, const std::string& name) const {
-    Hid a{H5Aopen_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-    if (a.id < 0) throw H5Error("missing attribute " + obj + "/" + name);
-    double v = 0;
-    if (H5Aread(a.id, H5T_NATIVE_DOUBLE, &v) < 0) throw H5Error("cannot read attribute " + obj + "/" + name);
-    return v;
-  }
-  std::string attr_string(const std::string& obj, const std::string& name) const {
-    Hid a{H5Aopen_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-    if (a.id < 0) throw H5Error("missing attribute " + obj + "/" + name);
-    Hid t{H5Aget_type(a.id), H5Tclose};
-    if (t.id < 0 || H5Tget_class(t.id) != H5T_STRING) throw H5Error("attribute " + obj + "/" + name + " is not a string");
-    std::string v(H5Tget_size(t.id), '\0');
-    if (H5Aread(a.id, t.id, v.data()) < 0) throw H5Error("cannot read attribute " + obj + "/" + name);
-    while (!v.empty() && v.back() == '\0') v.pop_back();
-    return v;
-  }
-
- private:
-  template <class T>
-  static hid_t type() {
-    if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
-    else if constexpr (std::is_same_v<T, uint32_t>) return H5T_NATIVE_UINT32;
-    else if constexpr (std::is_same_v<T, uint64_t>) return H5T_NATIVE_UINT64;
-    else if constexpr (std::is_same_v<T, uint8_t>) return H5T_NATIVE_UINT8;
-    else static_assert(sizeof(T) == 0, "unsupported HDF5 element type");
-  }
-  hid_t id_ = -1;
-  hid_t ocpl_ = -1, dcpl_ = -1;
-};
 
 // Names are joined with '\n' into one string attribute: simple, and readable from h5dump.
 std::string join(const std::vector<std::string>& v) {
@@ -195,122 +58,110 @@ ContactStateBlock read_contacts(const H5File& f, const std::string& g) {
 
 void save_state(const std::string& path, const Simulation& sim, const std::map<std::string, double>& progress,
                 const ProgressArrays& arrays) {
-  const std::string tmp = path + ".part";
-  try {
-    {
-      H5File f(tmp, true);
-      const Scene& s = sim.scene;
-      const Particles& p = s.particles;
-      const size_t n = p.size();
-      f.attr("/", "rockdem_version", std::string(ROCKDEM_VERSION));
-      f.attr("/", "time", s.time);
-      f.attr("/", "step", double(s.step));
-      f.attr("/", "dt", s.dt);
-      f.attr("/", "thickness", s.thickness);
-      f.attr("/", "seed", double(sim.seed));
-      f.attr("/", "group_names", join(s.group_names));
-      f.group("particles");
-      f.write("particles/position", p.pos.data()->data(), n, 2);
-      f.write("particles/velocity", p.vel.data()->data(), n, 2);
-      f.write("particles/force", p.force.data()->data(), n, 2);
-      f.write("particles/angle", p.angle.data(), n);
-      f.write("particles/angular_velocity", p.omega.data(), n);
-      f.write("particles/torque", p.torque.data(), n);
-      f.write("particles/radius", p.radius.data(), n);
-      f.write("particles/mass", p.mass.data(), n);
-      f.write("particles/inertia", p.inertia.data(), n);
-      f.write("particles/material", p.material.data(), n);
-      f.write("particles/groups", p.groups.data(), n);
-      f.write("particles/fixed", p.fixed.data(), n);
-      f.group("walls");
-      std::vector<std::string> names;
-      std::vector<double> ab, inward, vel, force;
-      for (const Wall& w : s.walls) {
-        names.push_back(w.name);
-        ab.insert(ab.end(), {w.a.x(), w.a.y(), w.b.x(), w.b.y()});
-        inward.insert(inward.end(), {w.inward.x(), w.inward.y()});
-        vel.insert(vel.end(), {w.velocity.x(), w.velocity.y()});
-        force.insert(force.end(), {w.force.x(), w.force.y()});
-      }
-      f.attr("walls", "names", join(names));
-      f.write("walls/endpoints", ab.data(), s.walls.size(), 4);
-      f.write("walls/inward_normal", inward.data(), s.walls.size(), 2);
-      f.write("walls/velocity", vel.data(), s.walls.size(), 2);
-      f.write("walls/force", force.data(), s.walls.size(), 2);
-      if (!s.flaws.empty()) {
-        // The flaws: the crack analysis of a resumed run and of a loaded specimen needs their geometry.
-        std::vector<std::string> flaw_names;
-        std::vector<double> geometry;
-        for (const Flaw& fl : s.flaws) {
-          flaw_names.push_back(fl.name);
-          geometry.insert(geometry.end(), {fl.centre.x(), fl.centre.y(), fl.length, fl.aperture, fl.angle, fl.closed ? 1.0 : 0.0});
-        }
-        f.group("flaws");
-        f.attr("flaws", "names", join(flaw_names));
-        f.attr("flaws", "columns", std::string("centre_x centre_y length aperture angle closed"));
-        f.write("flaws/geometry", geometry.data(), s.flaws.size(), 6);
-      }
-      {
-        // Bond breaks, one row each (events.csv holds the same table).
-        const auto& ev = sim.events;
-        std::vector<uint64_t> step;
-        std::vector<uint32_t> pi, pj;
-        std::vector<uint8_t> mode;
-        std::vector<double> time, point, normal, fn, fs, mom, energy;
-        for (const BondEvent& e : ev) {
-          step.push_back(e.step);
-          time.push_back(e.time);
-          pi.push_back(e.i);
-          pj.push_back(e.j);
-          point.insert(point.end(), {e.point.x(), e.point.y()});
-          normal.insert(normal.end(), {e.normal.x(), e.normal.y()});
-          mode.push_back(uint8_t(e.mode));
-          fn.push_back(e.fn);
-          fs.push_back(e.fs);
-          mom.push_back(e.moment);
-          energy.push_back(e.energy);
-        }
-        f.group("events");
-        f.attr("events", "modes", break_mode_legend());
-        f.write("events/step", step.data(), ev.size());
-        f.write("events/time", time.data(), ev.size());
-        f.write("events/particle_i", pi.data(), ev.size());
-        f.write("events/particle_j", pj.data(), ev.size());
-        f.write("events/point", point.data(), ev.size(), 2);
-        f.write("events/normal", normal.data(), ev.size(), 2);
-        f.write("events/mode", mode.data(), ev.size());
-        f.write("events/normal_force", fn.data(), ev.size());
-        f.write("events/shear_force", fs.data(), ev.size());
-        f.write("events/moment", mom.data(), ev.size());
-        f.write("events/released_energy", energy.data(), ev.size());
-      }
-      if (!progress.empty()) {
-        f.group("progress");
-        std::string keys;
-        for (const auto& [k, v] : progress) {
-          f.attr("progress", k, v);
-          keys += (keys.empty() ? "" : "\n") + k;
-        }
-        f.attr("progress", "keys", keys);
-        std::string names;
-        for (const auto& [k, v] : arrays) {
-          f.write("progress/" + k, v.data(), v.size());
-          names += (names.empty() ? "" : "\n") + k;
-        }
-        f.attr("progress", "arrays", names);
-      }
-      write_contacts(f, "contacts", sim.contacts->save(false));
-      write_contacts(f, "wall_contacts", sim.contacts->save(true));
-      f.close();
+  write_hdf5_whole(path, "the state", [&](H5File& f) {
+    const Scene& s = sim.scene;
+    const Particles& p = s.particles;
+    const size_t n = p.size();
+    f.attr("/", "rockdem_version", std::string(ROCKDEM_VERSION));
+    f.attr("/", "time", s.time);
+    f.attr("/", "step", double(s.step));
+    f.attr("/", "dt", s.dt);
+    f.attr("/", "thickness", s.thickness);
+    f.attr("/", "seed", double(sim.seed));
+    f.attr("/", "group_names", join(s.group_names));
+    f.group("particles");
+    f.write("particles/position", p.pos.data()->data(), n, 2);
+    f.write("particles/velocity", p.vel.data()->data(), n, 2);
+    f.write("particles/force", p.force.data()->data(), n, 2);
+    f.write("particles/angle", p.angle.data(), n);
+    f.write("particles/angular_velocity", p.omega.data(), n);
+    f.write("particles/torque", p.torque.data(), n);
+    f.write("particles/radius", p.radius.data(), n);
+    f.write("particles/mass", p.mass.data(), n);
+    f.write("particles/inertia", p.inertia.data(), n);
+    f.write("particles/material", p.material.data(), n);
+    f.write("particles/groups", p.groups.data(), n);
+    f.write("particles/fixed", p.fixed.data(), n);
+    f.group("walls");
+    std::vector<std::string> names;
+    std::vector<double> ab, inward, vel, force;
+    for (const Wall& w : s.walls) {
+      names.push_back(w.name);
+      ab.insert(ab.end(), {w.a.x(), w.a.y(), w.b.x(), w.b.y()});
+      inward.insert(inward.end(), {w.inward.x(), w.inward.y()});
+      vel.insert(vel.end(), {w.velocity.x(), w.velocity.y()});
+      force.insert(force.end(), {w.force.x(), w.force.y()});
     }
-    // The full-disk test hook (ROCKDEM_FAULT_WRITE_BYTES) counts the file as the bytes it took.
-    std::error_code ec;
-    if (!fault_allows(std::filesystem::file_size(tmp, ec))) throw H5Error("cannot close the file: " + io_cause(ENOSPC));
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw H5Error("cannot rename it into place: " + io_cause(errno));
-  } catch (const std::exception& e) {
-    std::remove(tmp.c_str());
-    throw SimulationError(path + ": could not write the state: " + e.what());
-  }
+    f.attr("walls", "names", join(names));
+    f.write("walls/endpoints", ab.data(), s.walls.size(), 4);
+    f.write("walls/inward_normal", inward.data(), s.walls.size(), 2);
+    f.write("walls/velocity", vel.data(), s.walls.size(), 2);
+    f.write("walls/force", force.data(), s.walls.size(), 2);
+    if (!s.flaws.empty()) {
+      // The flaws: the crack analysis of a resumed run and of a loaded specimen needs their geometry.
+      std::vector<std::string> flaw_names;
+      std::vector<double> geometry;
+      for (const Flaw& fl : s.flaws) {
+        flaw_names.push_back(fl.name);
+        geometry.insert(geometry.end(), {fl.centre.x(), fl.centre.y(), fl.length, fl.aperture, fl.angle, fl.closed ? 1.0 : 0.0});
+      }
+      f.group("flaws");
+      f.attr("flaws", "names", join(flaw_names));
+      f.attr("flaws", "columns", std::string("centre_x centre_y length aperture angle closed"));
+      f.write("flaws/geometry", geometry.data(), s.flaws.size(), 6);
+    }
+    {
+      // Bond breaks, one row each (events.csv holds the same table).
+      const auto& ev = sim.events;
+      std::vector<uint64_t> step;
+      std::vector<uint32_t> pi, pj;
+      std::vector<uint8_t> mode;
+      std::vector<double> time, point, normal, fn, fs, mom, energy;
+      for (const BondEvent& e : ev) {
+        step.push_back(e.step);
+        time.push_back(e.time);
+        pi.push_back(e.i);
+        pj.push_back(e.j);
+        point.insert(point.end(), {e.point.x(), e.point.y()});
+        normal.insert(normal.end(), {e.normal.x(), e.normal.y()});
+        mode.push_back(uint8_t(e.mode));
+        fn.push_back(e.fn);
+        fs.push_back(e.fs);
+        mom.push_back(e.moment);
+        energy.push_back(e.energy);
+      }
+      f.group("events");
+      f.attr("events", "modes", break_mode_legend());
+      f.write("events/step", step.data(), ev.size());
+      f.write("events/time", time.data(), ev.size());
+      f.write("events/particle_i", pi.data(), ev.size());
+      f.write("events/particle_j", pj.data(), ev.size());
+      f.write("events/point", point.data(), ev.size(), 2);
+      f.write("events/normal", normal.data(), ev.size(), 2);
+      f.write("events/mode", mode.data(), ev.size());
+      f.write("events/normal_force", fn.data(), ev.size());
+      f.write("events/shear_force", fs.data(), ev.size());
+      f.write("events/moment", mom.data(), ev.size());
+      f.write("events/released_energy", energy.data(), ev.size());
+    }
+    if (!progress.empty()) {
+      f.group("progress");
+      std::string keys;
+      for (const auto& [k, v] : progress) {
+        f.attr("progress", k, v);
+        keys += (keys.empty() ? "" : "\n") + k;
+      }
+      f.attr("progress", "keys", keys);
+      std::string names;
+      for (const auto& [k, v] : arrays) {
+        f.write("progress/" + k, v.data(), v.size());
+        names += (names.empty() ? "" : "\n") + k;
+      }
+      f.attr("progress", "arrays", names);
+    }
+    write_contacts(f, "contacts", sim.contacts->save(false));
+    write_contacts(f, "wall_contacts", sim.contacts->save(true));
+  });
 }
 
 void load_state(const std::string& path, Simulation& sim, std::string& note) {
