@@ -235,16 +235,16 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
   }
 
-  ContactSums sums(const Scene& scene) const override {
+  ContactSums sums(const Scene& scene, std::vector<double>* disc_sums = nullptr) const override {
     if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
     if (!pair_rules_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene);
     const Particles& p = scene.particles;
     ContactSums out;
-    auto add = [&](const Vec2& branch, const Vec2& f) {  // branch from a particle centre to the contact point
-      out.stress[0][0] -= branch.x() * f.x();
-      out.stress[0][1] -= branch.x() * f.y();
-      out.stress[1][0] -= branch.y() * f.x();
-      out.stress[1][1] -= branch.y() * f.y();
+    if (disc_sums) disc_sums->assign(4 * p.size(), 0.0);
+    auto add = [&](uint32_t i, const Vec2& branch, const Vec2& f) {  // i's branch to the contact, the force on i
+      const double m[4] = {branch.x() * f.x(), branch.x() * f.y(), branch.y() * f.x(), branch.y() * f.y()};
+      for (int k = 0; k < 4; ++k) out.stress[k / 2][k % 2] -= m[k];
+      for (int k = 0; disc_sums && k < 4; ++k) (*disc_sums)[4 * size_t(i) + k] -= m[k];
     };
     for (size_t c = 0; c < pairs_.size(); ++c) {
       const uint32_t i = pairs_.first[c], j = pairs_.second[c];
@@ -257,8 +257,8 @@ class ContactForces final : public ContactModel, public ContactProbe {
       ++out.particle_contacts;
       out.max_overlap_ratio = std::max(out.max_overlap_ratio, k.overlap / std::min(p.radius[i], p.radius[j]));
       out.sum_force += fj.norm();
-      add(p.radius[i] * n, -fj);
-      add(-p.radius[j] * n, fj);
+      add(i, p.radius[i] * n, -fj);
+      add(j, -p.radius[j] * n, fj);
       k.ri = p.radius[i];
       k.rj = p.radius[j];
       out.strain_energy += Law::strain_energy(s, k, params_of(c));
@@ -275,7 +275,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
       ++out.wall_contacts;
       out.max_overlap_ratio = std::max(out.max_overlap_ratio, k.overlap / p.radius[i]);
       out.sum_force += on_wall.norm();
-      add(p.radius[i] * n, -on_wall);
+      add(i, p.radius[i] * n, -on_wall);
       k.ri = p.radius[i];
       out.strain_energy += Law::strain_energy(s, k, wall_params(wall_pairs_.first[c]));
     }

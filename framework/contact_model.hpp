@@ -114,7 +114,9 @@ class ContactModel {
   virtual void sync(const NeighborList& nl) = 0;
   // threads > 1 splits the particle–particle contacts; the result is bit-identical whatever the count.
   virtual void compute(Scene& scene, int threads) = 0;
-  virtual ContactSums sums(const Scene& scene) const = 0;
+  // `disc_sums`, when given, also receives each disc's share of `stress`: four values per disc (xx, xy, yx,
+  // yy), the sum over that disc's own contacts, walls included (the per-disc stress of the xdmf recorder).
+  virtual ContactSums sums(const Scene& scene, std::vector<double>* disc_sums = nullptr) const = 0;
   // Largest stable step f·min √(m/Σk) over bodies, from the current candidate pairs.
   virtual double critical_timestep(const Scene& scene) const = 0;
   virtual ContactStateBlock save(bool walls) const = 0;
