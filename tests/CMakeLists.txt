@@ -48,3 +48,22 @@ if(ROCKDEM_FUZZ)
   endforeach()
   target_compile_definitions(fuzz_lua PRIVATE ROCKDEM_FUZZ_LUA)
 endif()
+
+# The run folder read from Python (Debian's python3-meshio, -h5py, -pandas, -matplotlib under /usr/bin/python3):
+# one small bonded uniaxial run with the xdmf recorder, then its series through meshio against run.h5, and the
+# README's example on it.
+set(python_run ${CMAKE_CURRENT_BINARY_DIR}/python_xdmf_run)
+add_test(NAME "python: the small bonded uniaxial run with the xdmf recorder"
+         COMMAND $<TARGET_FILE:rockdem> run ${CMAKE_CURRENT_SOURCE_DIR}/python/xdmf_uniaxial.yaml --quiet --out ${python_run})
+set_tests_properties("python: the small bonded uniaxial run with the xdmf recorder" PROPERTIES FIXTURES_SETUP python_run)
+add_test(NAME "python: meshio reads the xdmf series, equal to run.h5 and series.csv"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_xdmf.py ${python_run})
+add_test(NAME "python: the README's example draws its figure, and its HDF5 layout is the files'"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_readme.py ${CMAKE_SOURCE_DIR}/README.md ${python_run})
+set_tests_properties("python: meshio reads the xdmf series, equal to run.h5 and series.csv"
+                     "python: the README's example draws its figure, and its HDF5 layout is the files'"
+                     PROPERTIES FIXTURES_REQUIRED python_run)
+set_tests_properties("python: the small bonded uniaxial run with the xdmf recorder"
+                     "python: meshio reads the xdmf series, equal to run.h5 and series.csv"
+                     "python: the README's example draws its figure, and its HDF5 layout is the files'"
+                     PROPERTIES LABELS python)

@@ -62,8 +62,10 @@ inline std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-// Starts `rockdem ARGS --out OUT` in the background, kills it (SIGKILL: no chance to tidy up) once it has
-// written a checkpoint in phase `phase`, then resumes it. Returns the resume's result.
+// Starts `rockdem ARGS --out OUT` in the background and kills it (SIGKILL: no chance to tidy up) once it has
+// written a checkpoint in phase `phase`. Status 0, or negative with what went wrong.
+CliResult kill_in_phase(const std::string& args, const std::string& out, int phase);
+// The same, then resumes it. Returns the resume's result.
 CliResult kill_in_phase_then_resume(const std::string& args, const std::string& out, int phase);
 
 // Per process: CTest runs test cases in parallel processes, each must have its own folders.
@@ -101,7 +103,7 @@ inline Series read_series(const std::string& path) {
   return s;
 }
 
-inline CliResult kill_in_phase_then_resume(const std::string& args, const std::string& out, int phase) {
+inline CliResult kill_in_phase(const std::string& args, const std::string& out, int phase) {
   const std::string cmd = std::string(ROCKDEM_BINARY) + " " + args + " --quiet --out " + out + " > /dev/null 2>&1 & echo $!";
   FILE* p = popen(cmd.c_str(), "r");
   int pid = 0;
@@ -122,7 +124,12 @@ inline CliResult kill_in_phase_then_resume(const std::string& args, const std::s
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   if (!reached) return {-2, "the run never wrote a checkpoint in phase " + std::to_string(phase)};
   if (std::filesystem::exists(out + "/series.csv")) return {-3, "the killed run left a series.csv"};
-  return run_cli("resume " + out + " --quiet");
+  return {0, ""};
+}
+
+inline CliResult kill_in_phase_then_resume(const std::string& args, const std::string& out, int phase) {
+  CliResult killed = kill_in_phase(args, out, phase);
+  return killed.status != 0 ? killed : run_cli("resume " + out + " --quiet");
 }
 
 }  // namespace rockdem::test
