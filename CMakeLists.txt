@@ -50,9 +50,16 @@ add_library(rockdem_core STATIC ${ROCKDEM_LIB_SOURCES})
 target_include_directories(rockdem_core PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rockdem_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
   Threads::Threads OpenMP::OpenMP_CXX PkgConfig::LUA)
-target_compile_definitions(rockdem_core PUBLIC
-  ROCKDEM_VERSION="${PROJECT_VERSION}"
-  ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(rockdem_core PUBLIC ROCKDEM_VERSION="${PROJECT_VERSION}")
+
+# Where the program finds scenarios/ and lua/ (framework/locations.cpp): installed, the share folder at this
+# path from the binary's folder; in the build tree, the source folder named in a file beside the binaries.
+include(GNUInstallDirs)
+set(ROCKDEM_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/rockdem)
+file(RELATIVE_PATH ROCKDEM_DATA_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/rockdem)
+set(ROCKDEM_BUILD_TREE_MARKER rockdem-data-dir)
+set_source_files_properties(framework/locations.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ROCKDEM_DATA_FROM_BINDIR=\"${ROCKDEM_DATA_FROM_BINDIR}\";ROCKDEM_BUILD_TREE_MARKER=\"${ROCKDEM_BUILD_TREE_MARKER}\"")
 
 # The application: commands, suites, comparisons, the contact test (tests link it too), and main.
 file(GLOB ROCKDEM_APP_SOURCES CONFIGURE_DEPENDS framework/cli/*.cpp)
@@ -61,6 +68,7 @@ add_library(rockdem_app STATIC ${ROCKDEM_APP_SOURCES})
 target_link_libraries(rockdem_app PUBLIC rockdem_core PkgConfig::NLOPT CLI11::CLI11)
 add_executable(rockdem framework/cli/main.cpp)
 target_link_libraries(rockdem PRIVATE rockdem_app)
+file(GENERATE OUTPUT $<TARGET_FILE_DIR:rockdem>/${ROCKDEM_BUILD_TREE_MARKER} CONTENT "${CMAKE_SOURCE_DIR}\n")
 
 if(ROCKDEM_TESTS)
   enable_testing()

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "framework/errors.hpp"
+#include "framework/locations.hpp"
 #include "framework/lua_sandbox.hpp"
 #include "framework/yaml_checks.hpp"
 
@@ -156,10 +157,10 @@ ConfigNode ConfigTree::from_yaml(YAML::Node root, const std::string& label) {
 
 namespace {
 
-// `law: NAME` takes the blocks of a law's parameter set from laws/NAME.yaml beside the scenario (or from the
-// file NAME names, relative to the scenario): contact_law, wall_contact_law, group_contact_law. A key the
-// scenario itself sets inside contact_law (or by --set) wins over the file's, so a calibrated set can be
-// varied one parameter at a time.
+// `law: NAME` takes the blocks of a law's parameter set from laws/NAME.yaml (or from the file NAME names):
+// contact_law, wall_contact_law, group_contact_law. The file is looked up beside the scenario, then in the
+// shipped scenario folders, then in ROCKDEM_PATH (find_scenario_file). A key the scenario itself sets inside
+// contact_law (or by --set) wins over the file's, so a calibrated set can be varied one parameter at a time.
 void include_law_file(YAML::Node& root, const std::string& scenario_path, SourceInfo& src) {
   if (!root["law"].IsDefined() || root["suite"].IsDefined()) return;  // a suite hands its law to its tests
   const YAML::Node law = root["law"];
@@ -167,22 +168,12 @@ void include_law_file(YAML::Node& root, const std::string& scenario_path, Source
                                                         : scenario_path + ":" + std::to_string(law.Mark().line + 1) + ":" +
                                                               std::to_string(law.Mark().column + 1);
   if (!law.IsScalar()) throw ConfigError(where + ": law: expected the name of a law parameter file");
-  const std::string name = law.Scalar();
-  std::filesystem::path folder = root["scenario_folder"].IsDefined() && root["scenario_folder"].IsScalar()
-                                     ? std::filesystem::path(root["scenario_folder"].Scalar())
-                                     : std::filesystem::path(scenario_path).parent_path();
-  const bool is_path = name.find('/') != std::string::npos || name.ends_with(".yaml");
-  const std::filesystem::path file = is_path ? folder / name : folder / "laws" / (name + ".yaml");
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(folder / "laws", ec))
-      if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-    std::sort(names.begin(), names.end());
-    std::string known;
-    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw ConfigError(where + ": law: no law file " + file.string() + (known.empty() ? "" : ", expected one of: " + known));
-  }
+  const std::filesystem::path folder = root["scenario_folder"].IsDefined() && root["scenario_folder"].IsScalar()
+                                           ? std::filesystem::path(root["scenario_folder"].Scalar())
+                                           : std::filesystem::path(scenario_path).parent_path();
+  const FileSearch search = find_scenario_file(folder, law_file_name(law.Scalar()));
+  if (search.found.empty()) throw ConfigError(where + ": law: " + missing_law_message(law.Scalar(), search));
+  const std::filesystem::path file = search.found;
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(file.string());

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "framework/errors.hpp"
+#include "framework/locations.hpp"
 #include "framework/lua_sandbox.hpp"
 #include "framework/measure.hpp"
 #include "framework/registry.hpp"
@@ -72,7 +73,7 @@ class LuaPhaseScript final : public PhaseScript {
   }
   // The setters written on top of run.set (run.set_platen_velocity, …) are Lua, in lua/rockdem.lua.
   void add_run_helpers() {
-    const std::string lib = std::string(ROCKDEM_SOURCE_DIR) + "/lua/rockdem.lua";
+    const std::string lib = (data_dir() / "lua" / "rockdem.lua").string();
     if (luaL_loadfilex(L_, lib.c_str(), "t") != LUA_OK) throw ConfigError(lib + ": cannot load the Lua library");
     protected_call(L_, 0, 1);
     lua_getfield(L_, -1, "add_run_helpers");

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "framework/errors.hpp"
+#include "framework/locations.hpp"
 #include "framework/units.hpp"
 
 namespace rockdem::lua {
@@ -25,21 +26,31 @@ int sandboxed_require(lua_State* L) {
   lua_getfield(L, LUA_REGISTRYINDEX, "rockdem_script_dir");
   const char* script_dir = lua_tostring(L, -1);
   bool found = false;
-  {
+  {  // C++ objects end inside this block: lua_error does not return through their destructors
     std::string rel = name;
     for (char& c : rel)
       if (c == '.') c = '/';
-    const std::string dirs[2] = {script_dir ? script_dir : "", std::string(ROCKDEM_SOURCE_DIR) + "/lua"};
+    const auto data = find_data_dir();
+    const std::string dirs[2] = {script_dir && *script_dir ? script_dir : ".", data ? (*data / "lua").string() : ""};
+    std::string looked;
     for (const std::string& d : dirs) {
-      const std::string path = (d.empty() ? std::string(".") : d) + "/" + rel + ".lua";
+      if (d.empty()) continue;
+      const std::string path = d + "/" + rel + ".lua";
+      looked += (looked.empty() ? "" : ", ") + path;
       std::error_code ec;
       if (!std::filesystem::is_regular_file(path, ec)) continue;
       lua_pushstring(L, path.c_str());
       found = true;
       break;
     }
+    if (!found) {
+      luaL_where(L, 1);
+      lua_pushstring(L, ("module '" + std::string(name) + "' not found in the script's folder or in rockdem's lua/ folder (looked in " +
+                         looked + (data ? "" : "; rockdem's data folder was not found, ROCKDEM_DATA names it") + ")").c_str());
+      lua_concat(L, 2);
+    }
   }
-  if (!found) return luaL_error(L, "module '%s' not found in the script's folder or in rockdem's lua/ folder", name);
+  if (!found) return lua_error(L);
   if (luaL_loadfilex(L, lua_tostring(L, -1), "t") != LUA_OK) return lua_error(L);
   lua_call(L, 0, 1);
   if (lua_isnil(L, -1)) {

@@ -9,6 +9,7 @@
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
 #include "framework/hdf5_io.hpp"
+#include "framework/locations.hpp"
 #include "framework/lua_phase_script.hpp"
 #include "framework/resources.hpp"
 
@@ -44,6 +45,7 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
   sc.ctx_.thickness = top.num("thickness");
   sc.ctx_.scenario_dir = top.has("scenario_folder") ? top.str("scenario_folder")
                                                     : std::filesystem::path(root.source().file).parent_path().string();
+  if (top.has("targets")) sc.targets_file_ = scenario_file_or_fail(top.node("targets"), sc.ctx_.scenario_dir, "targets file");
   sc.checkpoint_every_ = uint64_t(checkpoint_table().read(root.child("checkpoint")).integer("every"));
 
   Params mat = material_table().read(root.child("material"));
@@ -310,10 +312,7 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
   sim.log.line("rockdem " + std::string(ROCKDEM_VERSION) + ": scenario " + name_ + " (" + root_.source().file +
                "), seed " + std::to_string(sim.seed));
   Progress progress(!opt.quiet);
-  *ctx_.specimen_cache = !opt.specimen_cache.empty() ? opt.specimen_cache
-                         : !opt.out_dir.empty()      ? std::filesystem::path(opt.out_dir).parent_path().string()
-                                                     : std::string("runs");
-  if (ctx_.specimen_cache->empty()) *ctx_.specimen_cache = ".";
+  *ctx_.specimen_cache = !opt.specimen_cache.empty() ? opt.specimen_cache : default_specimen_cache();
   sim.threads = opt.threads;
   sim.scene.group_names = *ctx_.groups;
   sim.scene.thickness = ctx_.thickness;

@@ -20,8 +20,8 @@ struct RunOptions {
   std::string out_dir;  // empty: write nothing (bench)
   bool quiet = false;
   int threads = 1;
-  // Where specimens built by other scenarios (`packer: load, scenario: ...`) are cached; default: the folder
-  // that holds the run folder, so the runs of a suite share them.
+  // The folder that keeps specimens built by other scenarios (`packer: load, scenario: ...`), one entry each;
+  // default: default_specimen_cache() (locations.hpp).
   std::string specimen_cache;
 };
 
@@ -49,6 +49,8 @@ class Scenario {
   RunResult resume(const RunOptions& options);
 
   const std::string& name() const { return name_; }
+  // The lab figures its `targets:` names, found as a law file is (locations.hpp); empty when it names none.
+  const std::string& targets_file() const { return targets_file_; }
   // The walls the scenario ends with (the packer's, less those a remove_walls took away) and the groups it fills.
   std::vector<std::string> final_walls() const;
   std::vector<std::string> filled_groups() const { return *ctx_.groups_filled; }
@@ -61,6 +63,7 @@ class Scenario {
  private:
   ConfigNode root_;
   std::string name_;
+  std::string targets_file_;
   BuildContext ctx_;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<Packer> packer_;

@@ -13,8 +13,8 @@ ParamTable common_top_table() {
   t.block("material", "particle material").optional();
   t.block("contact_law", "law of particle–particle contacts: name and its parameters");
   t.block("vars", "named values used as $name anywhere in the scenario (vary them with --set vars.name=...)").optional();
-  t.string("targets", "lab figures this test is compared with (rockdem compare), relative to the scenario").optional();
-  t.string("law", "a law parameter set: laws/NAME.yaml beside the scenario supplies contact_law (keys set here win)").optional();
+  t.string("targets", "lab figures this test is compared with (rockdem compare): beside the scenario, else in the shipped scenario folders or ROCKDEM_PATH").optional();
+  t.string("law", "a law parameter set: laws/NAME.yaml (beside the scenario, else in the shipped scenario folders or ROCKDEM_PATH) supplies contact_law (keys set here win)").optional();
   return t;
 }
 

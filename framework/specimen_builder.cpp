@@ -35,7 +35,7 @@ class ScenarioSpecimenBuilder final : public SpecimenBuilder {
   // Runs the builder into a private folder and renames it into place: a cache entry is whole or absent.
   std::string build(const SpecimenPlan& plan, const std::string& cache, int threads, bool show_progress,
                     Logger& log) const override {
-    const std::filesystem::path dir = std::filesystem::path(cache) / "specimens" / (plan.name + "-" + plan.config_hash);
+    const std::filesystem::path dir = std::filesystem::path(cache) / (plan.name + "-" + plan.config_hash);
     const std::string file = (dir / plan.state).string();
     if (std::filesystem::is_regular_file(file)) {
       log.line("load: reusing the specimen built by " + plan.scenario_path + " (" + dir.string() + ")");

@@ -3,6 +3,8 @@ include(Catch)
 
 add_library(rockdem_test_main OBJECT main.cpp)
 target_link_libraries(rockdem_test_main PUBLIC Catch2::Catch2)
+# The test binaries run the engine in process too: they find the data folder as the build tree's rockdem does.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${ROCKDEM_BUILD_TREE_MARKER} CONTENT "${CMAKE_SOURCE_DIR}\n")
 
 # One executable per folder; every TEST_CASE becomes its own CTest test, labelled by its folder. Cases tagged
 # [slow] (over ~20 s, or a whole suite) are also labelled slow: `ctest -LE slow` skips them.

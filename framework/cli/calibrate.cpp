@@ -19,6 +19,7 @@
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
 #include "framework/json.hpp"
+#include "framework/locations.hpp"
 
 namespace rockdem {
 
@@ -29,7 +30,7 @@ ParamTable calibrate_table() {
   t.string("calibrate", "name (its folder is runs/NAME)");
   t.string("description", "free text").optional();
   t.string("suite", "the suite calibrated, relative to this file");
-  t.string("targets", "the lab targets and bands (the suite's targets format), relative to this file (default: the suite's)").optional();
+  t.string("targets", "the lab targets and bands (the suite's targets format), found as a suite's are (default: the suite's)").optional();
   t.block_list("free", "the parameters searched (table calibrate.free)");
   t.string_list("seeds", "a number N (seeds 1..N) or a list of seeds: every point runs the suite once per seed").def_list({"5"});
   t.block_list("figures", "the suite figures of the objective and their weights (table calibrate.figures; default: every figure with a band)").optional();
@@ -145,10 +146,7 @@ Spec parse(const std::string& path, const CalibrateOptions& opt) {
   const fs::path dir = fs::path(path).parent_path();
   s.suite = (dir / p.str("suite")).string();
   if (!is_suite_file(s.suite)) p.node("suite").fail("'" + s.suite + "' is not a suite file (`suite:` at the top)");
-  if (p.has("targets")) {
-    s.targets = (dir / p.str("targets")).string();
-    if (!fs::is_regular_file(s.targets)) p.node("targets").fail("no such targets file '" + s.targets + "'");
-  }
+  if (p.has("targets")) s.targets = scenario_file_or_fail(p.node("targets"), dir, "targets file");
   s.seeds = seeds_of(p.node("seeds"), p.list("seeds"), p.node("seeds").is_scalar() || !root.has("seeds"));
   if (!opt.seeds.empty()) s.seeds = seeds_of(p.node("seeds"), opt.seeds, opt.seeds.size() == 1);
   s.algorithm = p.str("algorithm");

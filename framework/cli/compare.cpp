@@ -58,7 +58,7 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
   std::string stem = fs::path(path).stem().string();
   if (opt.out_dir.empty()) opt.out_dir = unused_folder("runs/compare-" + stem);
   // One specimen cache for all laws: the specimen is built once and every law loads the same file.
-  opt.specimen_cache = opt.out_dir;
+  if (opt.specimen_cache.empty()) opt.specimen_cache = shared_specimen_cache(opt.out_dir);
   // Every law's runs are built (validated) before any runs: a misspelt law must not cost the first law's time.
   // A single scenario is run as a suite of one test.
   std::vector<SuiteSpec> specs;
@@ -76,10 +76,9 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
       one.law = law;
       one.tests.push_back({stem, path, sets});
       specs.push_back(one);
-      const YAML::Node root = YAML::LoadFile(path);
-      if (root["targets"]) targets = load_targets((fs::path(path).parent_path() / root["targets"].Scalar()).string());
     }
     built.push_back(build_tests(specs.back()));
+    if (!suite && !built.back()[0].targets_file().empty()) targets = load_targets(built.back()[0].targets_file());
   }
   std::vector<std::vector<TestResult>> per_law;
   std::vector<double> seconds;

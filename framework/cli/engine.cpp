@@ -14,6 +14,7 @@
 
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
+#include "framework/locations.hpp"
 
 namespace rockdem {
 
@@ -100,10 +101,7 @@ void run_slurm(const std::vector<ChildRun>& runs, const EngineOptions& e,
       throw SimulationError("the Slurm job array " + old + " an earlier run submitted for " + dir +
                             " is still queued or running: wait for it to end, or `scancel " + old + "`, then run again");
   }
-  char self[4096];
-  const ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (len <= 0) throw SimulationError("cannot find the rockdem binary (/proc/self/exe) for the Slurm tasks");
-  self[len] = 0;
+  const std::string self = executable_path().string();
   // One file of arguments per task, one per line: no quoting survives every shell, a line does.
   for (size_t k = 0; k < runs.size(); ++k) {
     std::string args;
@@ -183,6 +181,8 @@ void run_slurm(const std::vector<ChildRun>& runs, const EngineOptions& e,
 }
 
 }  // namespace
+
+std::string shared_specimen_cache(const std::string& out_dir) { return (fs::path(out_dir) / "specimens").string(); }
 
 void run_batch(const std::vector<ChildRun>& runs, const EngineOptions& engine,
                const std::function<void(size_t, const ChildResult&)>& finished, const std::function<void(size_t)>& started) {

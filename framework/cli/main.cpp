@@ -13,6 +13,7 @@
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
 #include "framework/json.hpp"
+#include "framework/locations.hpp"
 #include "framework/lua_sandbox.hpp"
 #include "framework/scenario.hpp"
 #include "framework/cli/suite.hpp"
@@ -91,7 +92,7 @@ int cmd_list(const std::string& kind) {
   return 0;
 }
 
-std::string default_bench() { return std::string(ROCKDEM_SOURCE_DIR) + "/scenarios/bench/granular_10k.yaml"; }
+std::string default_bench() { return (data_dir() / "scenarios" / "bench" / "granular_10k.yaml").string(); }
 
 int cmd_bench(const Args& a) {
   std::string path = a.scenario.empty() ? default_bench() : a.scenario;

@@ -21,6 +21,7 @@
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
 #include "framework/json.hpp"
+#include "framework/locations.hpp"
 #include "framework/scenario.hpp"
 #include "framework/svg_plot.hpp"
 
@@ -34,8 +35,8 @@ ParamTable suite_table() {
   ParamTable t;
   t.string("suite", "suite name (its folder is runs/NAME)");
   t.string("description", "free text").optional();
-  t.string("law", "law parameter set handed to every test (laws/NAME.yaml beside the tests)");
-  t.string("targets", "lab figures the results are tabled against, relative to the suite").optional();
+  t.string("law", "law parameter set handed to every test (laws/NAME.yaml, found as a test's own `law:` is)");
+  t.string("targets", "lab figures the results are tabled against: beside the suite, else in the shipped scenario folders or ROCKDEM_PATH").optional();
   t.block_list("tests", "the tests: {name, scenario, vars: {...}, set: [key=value, ...]}");
   return t;
 }
@@ -63,10 +64,7 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
   spec.law = p.str("law");
   spec.folder = fs::path(path).parent_path().string();
   if (p.has("description")) spec.description = p.str("description");
-  if (p.has("targets")) {
-    spec.targets = (fs::path(spec.folder) / p.str("targets")).string();
-    if (!fs::is_regular_file(spec.targets)) p.node("targets").fail("no such targets file '" + spec.targets + "'");
-  }
+  if (p.has("targets")) spec.targets = scenario_file_or_fail(p.node("targets"), spec.folder, "targets file");
   ConfigNode tests = root.child("tests");
   if (tests.size() == 0) tests.fail("a suite needs at least one test");
   for (size_t k = 0; k < tests.size(); ++k) {
@@ -81,12 +79,8 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
     for (const auto& set : vars_overrides(tests.at(k).child("vars"))) e.sets.push_back(set);
     // The law is the suite's: a test that has no such law file is reported at the suite's `law`, not as the
     // --set that hands it on.
-    const fs::path law_file = spec.law.find('/') != std::string::npos || spec.law.ends_with(".yaml")
-                                  ? fs::path(e.scenario).parent_path() / spec.law
-                                  : fs::path(e.scenario).parent_path() / "laws" / (spec.law + ".yaml");
-    std::error_code ec;
-    if (!fs::is_regular_file(law_file, ec))
-      p.node("law").fail("test " + e.name + " has no law file " + law_file.string() + ", expected a law of the tests' laws/ folder");
+    const FileSearch law = find_scenario_file(fs::path(e.scenario).parent_path(), law_file_name(spec.law));
+    if (law.found.empty()) p.node("law").fail("test " + e.name + " has " + missing_law_message(spec.law, law));
     e.sets.push_back("law=" + spec.law);
     for (const auto& s : sets) e.sets.push_back(s);
     spec.tests.push_back(e);
@@ -195,9 +189,13 @@ void collect(TestResult& r) {
   }
 }
 
+std::string specimen_cache_of(const SuiteOptions& opt) {
+  return opt.specimen_cache.empty() ? shared_specimen_cache(opt.out_dir) : opt.specimen_cache;
+}
+
 // Several tests at once, each in its own `rockdem run` process: small specimens do not gain from threads.
 void run_in_processes(const SuiteSpec& spec, const SuiteOptions& opt, std::vector<TestResult>& results) {
-  const std::string cache = opt.specimen_cache.empty() ? opt.out_dir : opt.specimen_cache;
+  const std::string cache = specimen_cache_of(opt);
   std::vector<ChildRun> runs;
   for (size_t k = 0; k < spec.tests.size(); ++k) {
     ChildRun c;
@@ -254,7 +252,7 @@ std::vector<TestResult> run_tests(const SuiteSpec& spec, std::vector<Scenario>& 
     ro.out_dir = r.dir;
     ro.quiet = opt.quiet;
     ro.threads = opt.threads;
-    ro.specimen_cache = opt.specimen_cache.empty() ? opt.out_dir : opt.specimen_cache;
+    ro.specimen_cache = specimen_cache_of(opt);
     if (!opt.quiet) std::fprintf(stderr, "suite %s: test %zu/%zu %s (%s)\n", spec.name.c_str(), k + 1, spec.tests.size(), r.name.c_str(), spec.law.c_str());
     const auto t0 = std::chrono::steady_clock::now();
     try {

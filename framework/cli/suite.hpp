@@ -13,7 +13,7 @@ namespace rockdem {
 struct SuiteOptions {
   std::string out_dir;                // the suite's folder (one subfolder per test)
   std::vector<std::string> sets;      // --set overrides: `law=...` for the suite, all handed to every test
-  std::string specimen_cache;         // default: out_dir
+  std::string specimen_cache;         // default: shared_specimen_cache(out_dir)
   int threads = 1;
   int jobs = 1;                       // tests run at once, each in its own process
   std::string engine = "local";       // or "slurm": each test a task of one job array

@@ -115,7 +115,8 @@ TEST_CASE("faults: identical runs give byte-identical files, HDF5 included (cmp)
 
 TEST_CASE("faults: a specimen-cache entry is whole or absent when the disk fills while it is built", "[faults]") {
   const std::string dir = test::temp_dir("cache_full");
-  const std::string run = "run " + root + "/scenarios/ldb/uniaxial.yaml --set vars.r_min=1.2mm --set vars.r_max=2mm --quiet";
+  const std::string run = "run " + root + "/scenarios/ldb/uniaxial.yaml --set vars.r_min=1.2mm --set vars.r_max=2mm --quiet "
+                          "--specimen-cache " + dir + "/specimens";
   auto failed = test::run_cli(run + " --out " + dir + "/first", "ROCKDEM_FAULT_WRITE_BYTES=30000");
   INFO(failed.output);
   CHECK(failed.status == 1);

@@ -15,7 +15,7 @@ namespace {
 const std::string ldb = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/ldb/";
 const std::string small = " --set vars.r_min=0.8mm --set vars.r_max=1.328mm --quiet";
 
-// All runs of this process share one specimen cache (the folder above their run folders).
+// All runs of this process share one specimen cache (the test process's own, tests/main.cpp).
 std::string run_dir(const std::string& name) {
   static const std::string root = test::temp_dir("lab");
   return root + "/" + name;
@@ -120,7 +120,7 @@ TEST_CASE("law files: `law: NAME` supplies contact_law, keys set in the scenario
   CHECK_THAT(bad.output, Catch::StartsWith(dir + "/laws/broken.yaml:4:") && Catch::Contains("contact_law.modulus"));
   auto missing = test::run_cli("check " + dir + "/test.yaml --set law=nothing");
   CHECK(missing.status == 2);
-  CHECK_THAT(missing.output, Catch::Contains("--set law=nothing") && Catch::Contains("expected one of: broken, soft"));
+  CHECK_THAT(missing.output, Catch::Contains("--set law=nothing") && Catch::Contains("expected one of: broken, jiang_bond,") && Catch::Contains(", soft"));
 }
 
 TEST_CASE("vars: a value named once and varied with --set", "[config][lab]") {
