@@ -70,6 +70,27 @@ add_executable(rockdem framework/cli/main.cpp)
 target_link_libraries(rockdem PRIVATE rockdem_app)
 file(GENERATE OUTPUT $<TARGET_FILE_DIR:rockdem>/${ROCKDEM_BUILD_TREE_MARKER} CONTENT "${CMAKE_SOURCE_DIR}\n")
 
+# `cmake --install build [--prefix P]`: the program, what it reads at run time, and the documentation.
+install(TARGETS rockdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenarios lua DESTINATION ${ROCKDEM_DATA_INSTALL_DIR})
+foreach(doc README.md framework/README.md contact_laws/README.md contact_laws/PARAMETERS.md
+            components/PARAMETERS.md components/analysis/CRACKS.md)
+  get_filename_component(doc_dir ${doc} DIRECTORY)
+  install(FILES ${doc} DESTINATION ${CMAKE_INSTALL_DOCDIR}/${doc_dir})
+endforeach()
+
+# `cpack -G DEB` in the build folder: a Debian package installing under /usr, its Depends read from the
+# binary's shared libraries by dpkg-shlibdeps (dpkg-dev).
+set(ROCKDEM_MAINTAINER "rockdem maintainers <maintainers@rockdem.invalid>" CACHE STRING "the Debian package's Maintainer")
+set(CPACK_PACKAGE_NAME rockdem)
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "2D distinct element (DEM) framework for rock and granular mechanics")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${ROCKDEM_MAINTAINER}")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)
+
 if(ROCKDEM_TESTS)
   enable_testing()
   add_subdirectory(tests)

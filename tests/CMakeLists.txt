@@ -50,3 +50,17 @@ if(ROCKDEM_FUZZ)
   endforeach()
   target_compile_definitions(fuzz_lua PRIVATE ROCKDEM_FUZZ_LUA)
 endif()
+
+# The installed program, run away from the source tree, and the Debian package (tests/install/).
+add_test(NAME "install: cmake --install into a moved prefix runs the main job from another folder"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_run.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+add_test(NAME "install: cpack -G DEB builds a package with bin/rockdem, its data and its Depends"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_package.sh ${CMAKE_BINARY_DIR})
+set_tests_properties("install: cmake --install into a moved prefix runs the main job from another folder"
+                     PROPERTIES LABELS install)
+set_tests_properties("install: cpack -G DEB builds a package with bin/rockdem, its data and its Depends"
+                     PROPERTIES LABELS "install;slow")
+# cpack first brings the build tree up to date (its preinstall step), as the structure tests' builds do: one at a time.
+set_tests_properties("install: cpack -G DEB builds a package with bin/rockdem, its data and its Depends"
+                     "structure: a contact law without strain_energy fails to build, and the error names it"
+                     "structure: the same law with strain_energy builds" PROPERTIES RESOURCE_LOCK build_tree)
