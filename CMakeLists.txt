@@ -50,9 +50,16 @@ add_library(rockdem_core STATIC ${ROCKDEM_LIB_SOURCES})
 target_include_directories(rockdem_core PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rockdem_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
   Threads::Threads OpenMP::OpenMP_CXX PkgConfig::LUA)
-target_compile_definitions(rockdem_core PUBLIC
-  ROCKDEM_VERSION="${PROJECT_VERSION}"
-  ROCKDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(rockdem_core PUBLIC ROCKDEM_VERSION="${PROJECT_VERSION}")
+
+# Where the program finds scenarios/ and lua/ (framework/locations.cpp): installed, the share folder at this
+# path from the binary's folder; in the build tree, the source folder named in a file beside the binaries.
+include(GNUInstallDirs)
+set(ROCKDEM_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/rockdem)
+file(RELATIVE_PATH ROCKDEM_DATA_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/rockdem)
+set(ROCKDEM_BUILD_TREE_MARKER rockdem-data-dir)
+set_source_files_properties(framework/locations.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ROCKDEM_DATA_FROM_BINDIR=\"${ROCKDEM_DATA_FROM_BINDIR}\";ROCKDEM_BUILD_TREE_MARKER=\"${ROCKDEM_BUILD_TREE_MARKER}\"")
 
 # The application: commands, suites, comparisons, the contact test (tests link it too), and main.
 file(GLOB ROCKDEM_APP_SOURCES CONFIGURE_DEPENDS framework/cli/*.cpp)
@@ -61,6 +68,28 @@ add_library(rockdem_app STATIC ${ROCKDEM_APP_SOURCES})
 target_link_libraries(rockdem_app PUBLIC rockdem_core PkgConfig::NLOPT CLI11::CLI11)
 add_executable(rockdem framework/cli/main.cpp)
 target_link_libraries(rockdem PRIVATE rockdem_app)
+file(GENERATE OUTPUT $<TARGET_FILE_DIR:rockdem>/${ROCKDEM_BUILD_TREE_MARKER} CONTENT "${CMAKE_SOURCE_DIR}\n")
+
+# `cmake --install build [--prefix P]`: the program, what it reads at run time, and the documentation.
+install(TARGETS rockdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenarios lua DESTINATION ${ROCKDEM_DATA_INSTALL_DIR})
+foreach(doc README.md framework/README.md contact_laws/README.md contact_laws/PARAMETERS.md
+            components/PARAMETERS.md components/analysis/CRACKS.md)
+  get_filename_component(doc_dir ${doc} DIRECTORY)
+  install(FILES ${doc} DESTINATION ${CMAKE_INSTALL_DOCDIR}/${doc_dir})
+endforeach()
+
+# `cpack -G DEB` in the build folder: a Debian package installing under /usr, its Depends read from the
+# binary's shared libraries by dpkg-shlibdeps (dpkg-dev).
+set(ROCKDEM_MAINTAINER "rockdem maintainers <maintainers@rockdem.invalid>" CACHE STRING "the Debian package's Maintainer")
+set(CPACK_PACKAGE_NAME rockdem)
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "2D distinct element (DEM) framework for rock and granular mechanics")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${ROCKDEM_MAINTAINER}")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)
 
 if(ROCKDEM_TESTS)
   enable_testing()

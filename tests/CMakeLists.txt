@@ -3,6 +3,8 @@ include(Catch)
 
 add_library(rockdem_test_main OBJECT main.cpp)
 target_link_libraries(rockdem_test_main PUBLIC Catch2::Catch2)
+# The test binaries run the engine in process too: they find the data folder as the build tree's rockdem does.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${ROCKDEM_BUILD_TREE_MARKER} CONTENT "${CMAKE_SOURCE_DIR}\n")
 
 # One executable per folder; every TEST_CASE becomes its own CTest test, labelled by its folder. Cases tagged
 # [slow] (over ~20 s, or a whole suite) are also labelled slow: `ctest -LE slow` skips them.
@@ -67,3 +69,16 @@ set_tests_properties("python: the small bonded uniaxial run with the xdmf record
                      "python: meshio reads the xdmf series, equal to run.h5 and series.csv"
                      "python: the README's example draws its figure, and its HDF5 layout is the files'"
                      PROPERTIES LABELS python)
+# The installed program, run away from the source tree, and the Debian package (tests/install/).
+add_test(NAME "install: cmake --install into a moved prefix runs the main job from another folder"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_run.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+add_test(NAME "install: cpack -G DEB builds a package with bin/rockdem, its data and its Depends"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_package.sh ${CMAKE_BINARY_DIR})
+set_tests_properties("install: cmake --install into a moved prefix runs the main job from another folder"
+                     PROPERTIES LABELS install)
+set_tests_properties("install: cpack -G DEB builds a package with bin/rockdem, its data and its Depends"
+                     PROPERTIES LABELS "install;slow")
+# cpack first brings the build tree up to date (its preinstall step), as the structure tests' builds do: one at a time.
+set_tests_properties("install: cpack -G DEB builds a package with bin/rockdem, its data and its Depends"
+                     "structure: a contact law without strain_energy fails to build, and the error names it"
+                     "structure: the same law with strain_energy builds" PROPERTIES RESOURCE_LOCK build_tree)
