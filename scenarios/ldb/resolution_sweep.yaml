@@ -1,0 +1,15 @@
+# The shipped jiang_bond set on the main job at three resolutions (discs about 827, 3,300 and 13,200; the same
+# r_max/r_min = 1.66), seeds 1–5: how far the macro figures depend on the disc size. Each seed builds its own
+# specimen, so the finest point takes about ten minutes a seed (genesis included).
+#   rockdem sweep scenarios/ldb/resolution_sweep.yaml --jobs 2
+sweep: ldb_resolution
+description: jiang_bond on the main job at r_min 0.6, 0.3 and 0.15 mm, seeds 1–5.
+scenario: uniaxial.yaml
+combine: zip
+axes:
+  - {key: vars.r_min, values: [0.6 mm, 0.3 mm, 0.15 mm]}
+  - {key: vars.r_max, values: [0.996 mm, 0.498 mm, 0.249 mm]}
+seeds: ["1", "2", "3", "4", "5"]
+figures: [particles, young_modulus, poisson_ratio, young_modulus_interior, poisson_ratio_interior, ucs, sigma_ci, sigma_cd]
+plot: {x: vars.r_min, y: [ucs, young_modulus]}
+slurm: {time: "01:00:00"}
