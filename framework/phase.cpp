@@ -172,6 +172,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
       reason = "max_steps reached before the stop condition";
       out.reached_limit = true;
     }
+    if ((n & 255) == 0) handle_escapes(sim, phase.escape, phase.name);
     if (hooks.progress && (n & 255) == 0) {
       // A drop after the peak ends the phase sooner than any other stop foresees: the time left is then at
       // most what they give, and past the peak the line says how far the drop has gone.
@@ -209,6 +210,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     std::ostringstream os;
     os << "phase " << phase.name << ": ended after " << out.steps << " steps (" << out.reason
        << "), t = " << scene.time << " s, unbalanced ratio " << out.last.unbalanced_ratio;
+    if (const size_t gone = count_escaped(sim, phase.escape)) os << ", " << gone << " discs frozen outside the box";
     if (out.last.box)
       os << ", axial strain " << out.last.axial_strain << ", stresses (axial, lateral) " << out.last.axial_stress
          << ", " << out.last.lateral_stress << " Pa";

@@ -9,6 +9,7 @@
 
 #include "framework/config.hpp"
 #include "framework/controller.hpp"
+#include "framework/escape.hpp"
 #include "framework/modifier.hpp"
 #include "framework/progress.hpp"
 #include "framework/recorder.hpp"
@@ -49,6 +50,7 @@ struct Phase {
   std::optional<double> local_damping;  // overrides the run's setting for this phase
   std::string save_specimen;            // file name in the run folder, or empty
   bool zero_velocities = false;         // at the end: particles at rest (packers use it)
+  EscapeRule escape;                    // what happens to discs that leave the box
 };
 
 struct PhaseOutcome {

@@ -196,6 +196,7 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
     if (pp_phase.has("local_damping")) ph.local_damping = pp_phase.num("local_damping");
     if (pp_phase.has("save_specimen")) ph.save_specimen = pp_phase.str("save_specimen");
     ph.zero_velocities = pp_phase.flag("zero_velocities");
+    ph.escape = EscapeRule::parse(pp_phase);
     ConfigNode ms = pn.child("modifiers");
     for (size_t c = 0; c < (ms.defined() ? ms.size() : 0); ++c) {
       ConfigNode mn = ms.at(c);

@@ -69,6 +69,8 @@ ParamTable phase_table() {
   t.number("local_damping", units::none, "local damping for this phase").optional().min(0).below(1);
   t.string("save_specimen", "save the state at the end of the phase to this file in the run folder").optional();
   t.boolean("zero_velocities", "set particle velocities to zero at the end of the phase").def(false);
+  t.choice("escape", {"freeze", "stop", "ignore"}, "discs that leave the walls' box (grown by escape_margin): frozen where they left and counted, a stop with exit 1, or left to fly").def("freeze");
+  t.number("escape_margin", units::length, "how far beyond the walls' bounding box a disc has left (default: the box's larger side)").optional().above(0);
   t.block("lua", "a Lua script driving the phase: {script: file, every: N, columns: [...], args: {...}}").optional();
   return t;
 }

@@ -176,3 +176,41 @@ TEST_CASE("hard cases: a specimen builder that goes unstable is named as the cau
   CHECK_THAT(r.output, Catch::Contains("unstable"));
   CHECK_THAT(r.output, Catch::Contains("Change the specimen scenario"));
 }
+
+TEST_CASE("hard cases: discs that leave the box are frozen where they left and counted, or stop the run", "[hard]") {
+  // Two discs between platens (the box: the platens' extent, grown by the margin); one is shot sideways at
+  // 5 m/s, past the platens' end and out of the box within the phase.
+  const std::string dir = test::temp_dir("hard_escape");
+  std::filesystem::create_directories(dir);
+  test::write_text(dir + "/discs.csv", "x,y,r,vx,vy,omega\n0,0,0.001,0,0,0\n0.005,0,0.001,5,0,0\n");
+  test::write_text(dir + "/escape.yaml", R"(name: escape
+seed: 1
+material: {density: 2700 kg/m^3}
+contact_law: {name: linear, kn: 1.0e9}
+integration: {local_damping: 0}
+specimen: {packer: from_file, file: discs.csv, walls: platens, y_min: -2 mm, y_max: 2 mm}
+phases: [{name: fly, escape_margin: 5 mm, stop: {time: 3 ms}}]
+)");
+  auto frozen = test::run_cli("run " + dir + "/escape.yaml --quiet --out " + dir + "/freeze");
+  INFO(frozen.output);
+  REQUIRE(frozen.status == 0);
+  const std::string log = test::read_text(dir + "/freeze/log.txt");
+  CHECK_THAT(log, Catch::Contains("1 disc left the box") && Catch::Contains("frozen where they left it") &&
+                      Catch::Contains("1 discs frozen outside the box"));
+  Simulation sim;
+  sim.contacts = test::make_law("linear", "{kn: 1.0e9}");
+  std::string note;
+  load_state(dir + "/freeze/run.h5", sim, note);
+  const auto& p = sim.scene.particles;
+  // The box's right edge: the platens end 0.2·max(extent) beyond the discs (at 6 mm + 1.2 mm), then 5 mm more.
+  CHECK(p.pos[1].x() > 0.0122);
+  CHECK(p.pos[1].x() < 0.0122 + 256 * sim.scene.dt * 5 + 1e-9);  // frozen at the first check outside
+  CHECK(p.vel[1].norm() == 0);
+  CHECK(p.pos[0].x() == 0);  // the other disc untouched
+  auto stopped = test::run_cli("run " + dir + "/escape.yaml --quiet --set phases.0.escape=stop --out " + dir + "/stop");
+  CHECK(stopped.status == 1);
+  CHECK_THAT(stopped.output, Catch::Contains("1 disc left the box") && Catch::Contains("escape: freeze"));
+  auto ignored = test::run_cli("run " + dir + "/escape.yaml --quiet --set phases.0.escape=ignore --out " + dir + "/ignore");
+  CHECK(ignored.status == 0);
+  CHECK_THAT(test::read_text(dir + "/ignore/log.txt"), !Catch::Contains("left the box"));
+}
