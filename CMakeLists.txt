@@ -89,6 +89,9 @@ set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${ROCKDEM_MAINTAINER}")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+# cpack (and `make install`) must not rebuild first: the package test runs beside tests that run the binaries
+# it would relink. Build, then package.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 include(CPack)
 
 if(ROCKDEM_TESTS)

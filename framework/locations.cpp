@@ -44,10 +44,13 @@ std::optional<fs::path> find_data_dir() {
   if (const std::string given = env("ROCKDEM_DATA"); !given.empty()) return fs::path(given);
   std::error_code ec;
   const fs::path exe_dir = executable_path().parent_path();
+  // A build tree first: its marker is never installed, so it cannot be mistaken for an install, whereas a build
+  // folder may well sit beside a share/rockdem (a prefix installed into the build's parent).
+  if (auto tree = build_tree_data_dir(exe_dir)) return tree;
   // The installed layout, as GNUInstallDirs placed it relative to the binary: a copied prefix still works.
   if (const fs::path installed = (exe_dir / ROCKDEM_DATA_FROM_BINDIR).lexically_normal(); fs::is_directory(installed, ec))
     return installed;
-  return build_tree_data_dir(exe_dir);
+  return std::nullopt;
 }
 
 fs::path data_dir() {

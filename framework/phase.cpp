@@ -172,7 +172,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
       reason = "max_steps reached before the stop condition";
       out.reached_limit = true;
     }
-    if ((n & 255) == 0) handle_escapes(sim, phase.escape, phase.name);
+    if ((n & 255) == 0 || !reason.empty()) handle_escapes(sim, phase.escape, phase.name);
     if (hooks.progress && (n & 255) == 0) {
       // A drop after the peak ends the phase sooner than any other stop foresees: the time left is then at
       // most what they give, and past the peak the line says how far the drop has gone.

@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
 
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
@@ -27,8 +30,26 @@ class ScenarioSpecimenBuilder final : public SpecimenBuilder {
     plan.walls = builder.final_walls();
     plan.groups = builder.filled_groups();
     plan.name = builder.name();
-    const std::string resolved = builder.resolved_yaml();
-    plan.config_hash = hex64(fnv1a(resolved.data(), resolved.size()));
+    // The key covers the resolved configuration and the bytes of every file it names (a from_file packing, a
+    // Lua script): an edited file builds a new specimen instead of reusing the old one.
+    std::string keyed = builder.resolved_yaml();
+    const std::filesystem::path here = std::filesystem::path(scenario_path).parent_path();
+    std::function<void(const YAML::Node&)> add_files = [&](const YAML::Node& n) {
+      if (n.IsMap())
+        for (auto it = n.begin(); it != n.end(); ++it) add_files(it->second);
+      else if (n.IsSequence())
+        for (const auto& item : n) add_files(item);
+      else if (n.IsScalar() && n.Scalar().find_first_of("/.") != std::string::npos) {
+        std::error_code ec;
+        const std::filesystem::path named(n.Scalar()), f = named.is_absolute() ? named : here / named;
+        if (std::filesystem::is_regular_file(f, ec)) {
+          std::ifstream in(f, std::ios::binary);
+          keyed += "\n# " + n.Scalar() + "\n" + std::string(std::istreambuf_iterator<char>(in), {});
+        }
+      }
+    };
+    add_files(YAML::Load(keyed));
+    plan.config_hash = hex64(fnv1a(keyed.data(), keyed.size()));
     return plan;
   }
 
@@ -41,7 +62,10 @@ class ScenarioSpecimenBuilder final : public SpecimenBuilder {
       log.line("load: reusing the specimen built by " + plan.scenario_path + " (" + dir.string() + ")");
       return file;
     }
-    const std::string part = dir.string() + ".part-" + std::to_string(::getpid());
+    // Host and process: caches on a shared file system see builds from several nodes at once.
+    char host[256] = "host";
+    ::gethostname(host, sizeof host - 1);
+    const std::string part = dir.string() + ".part-" + host + "-" + std::to_string(::getpid());
     std::filesystem::remove_all(part);
     log.line("load: building the specimen with " + plan.scenario_path + " in " + dir.string());
     Scenario builder = Scenario::build(ConfigTree::load_file(plan.scenario_path, plan.sets));

@@ -78,7 +78,8 @@ set_tests_properties("install: cmake --install into a moved prefix runs the main
                      PROPERTIES LABELS install)
 set_tests_properties("install: cpack -G DEB builds a package with bin/rockdem, its data and its Depends"
                      PROPERTIES LABELS "install;slow")
-# cpack first brings the build tree up to date (its preinstall step), as the structure tests' builds do: one at a time.
+# The structure tests build in the build tree: not while it is being packaged or installed from.
 set_tests_properties("install: cpack -G DEB builds a package with bin/rockdem, its data and its Depends"
+                     "install: cmake --install into a moved prefix runs the main job from another folder"
                      "structure: a contact law without strain_energy fails to build, and the error names it"
                      "structure: the same law with strain_energy builds" PROPERTIES RESOURCE_LOCK build_tree)

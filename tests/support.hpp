@@ -103,26 +103,29 @@ inline Series read_series(const std::string& path) {
   return s;
 }
 
+// The run is this process's own child (forked, then exec'd through the shell), so its PID cannot be reused by
+// another process before it is reaped here: the SIGKILL can only hit the run.
 inline CliResult kill_in_phase(const std::string& args, const std::string& out, int phase) {
-  const std::string cmd = std::string(ROCKDEM_BINARY) + " " + args + " --quiet --out " + out + " > /dev/null 2>&1 & echo $!";
-  FILE* p = popen(cmd.c_str(), "r");
-  int pid = 0;
-  if (fscanf(p, "%d", &pid) != 1) pid = 0;
-  pclose(p);
-  bool reached = false;
-  for (int k = 0; k < 6000 && !reached && pid > 0; ++k) {
+  const std::string cmd = "exec " + std::string(ROCKDEM_BINARY) + " " + args + " --quiet --out " + out + " > /dev/null 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  bool reached = false, ended = false;
+  for (int k = 0; k < 6000 && !reached && !ended && pid > 0; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     try {
       if (std::filesystem::exists(out + "/checkpoint.h5")) reached = read_progress(out + "/checkpoint.h5").at("phase") == phase;
     } catch (...) {
     }
+    ended = waitpid(pid, nullptr, WNOHANG) == pid;
   }
-  if (pid > 0) {
+  if (pid > 0 && !ended) {
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  if (!reached) return {-2, "the run never wrote a checkpoint in phase " + std::to_string(phase)};
+  if (!reached) return {-2, "the run never wrote a checkpoint in phase " + std::to_string(phase) + (ended ? " (it ended first)" : "")};
   if (std::filesystem::exists(out + "/series.csv")) return {-3, "the killed run left a series.csv"};
   return {0, ""};
 }

@@ -32,7 +32,9 @@ class Clamp final : public Controller {
     for (uint32_t i = 0; i < p.size(); ++i)
       if (p.groups[i] & s_.bit) members_.push_back(i);
     if (members_.empty()) throw ConfigError("clamp: group '" + s_.group + "' holds no particles");
+    held_before_.clear();
     for (uint32_t i : members_) {
+      held_before_.push_back(p.fixed[i]);
       p.fixed[i] |= s_.dofs;
       impose(p, i);
     }
@@ -47,10 +49,12 @@ class Clamp final : public Controller {
     Particles& p = scene.particles;
     Vec2 reaction = Vec2::Zero();
     double moment = 0;
-    for (uint32_t i : members_) {
+    for (size_t k = 0; k < members_.size(); ++k) {
+      const uint32_t i = members_[k];
       reaction += p.force[i];
-      moment += p.torque.empty() ? 0.0 : p.torque[i];
-      p.fixed[i] &= uint8_t(~s_.dofs);
+      moment += p.torque[i];
+      // What was held before this clamp (another clamp, a disc frozen outside the box) stays held.
+      p.fixed[i] = uint8_t((p.fixed[i] & ~s_.dofs) | held_before_[k]);
     }
     std::ostringstream os;
     os << "clamp " << s_.group << ": force on the clamped discs at the end, the support reaction with its sign reversed: (" << reaction.x() << ", "
@@ -85,6 +89,7 @@ class Clamp final : public Controller {
 
   ClampSpec s_;
   std::vector<uint32_t> members_;
+  std::vector<uint8_t> held_before_;
   std::string last_reaction_;
 };
 

@@ -34,8 +34,9 @@ std::string crack_map(const Simulation& sim, const std::vector<analysis::MicroCr
                       const std::vector<double>& micro_time, const analysis::CrackReport& rep, double until,
                       const std::string& title) {
   const Particles& p = sim.scene.particles;
-  Vec2 lo = p.pos[0], hi = p.pos[0];
+  Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
   for (size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i] == (fix_x | fix_y | fix_rotation)) continue;  // frozen outside the box: not the specimen
     lo = lo.cwiseMin(Vec2(p.pos[i].array() - p.radius[i]));
     hi = hi.cwiseMax(Vec2(p.pos[i].array() + p.radius[i]));
   }

@@ -15,11 +15,13 @@ namespace rockdem {
 inline std::vector<Vec2> specimen_outline(const Particles& p) {
   std::vector<Vec2> pts;
   pts.reserve(16 * p.size());
-  for (size_t i = 0; i < p.size(); ++i)
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i] == (fix_x | fix_y | fix_rotation)) continue;  // frozen far away (left the box), not the specimen
     for (int k = 0; k < 16; ++k) {
       const double a = 2 * std::numbers::pi * k / 16;
       pts.push_back(p.pos[i] + p.radius[i] * Vec2(std::cos(a), std::sin(a)));
     }
+  }
   std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   if (pts.size() < 3) return pts;
   auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) { return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x(); };

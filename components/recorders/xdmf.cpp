@@ -7,8 +7,10 @@
 // per step (it refuses nested collections), and ParaView's Glyph filter would glyph every point of the bonds'
 // grid too (it holds the discs' centres) if the bonds were a block of the discs' dataset.
 //
-// Each frame file and each index is written whole under a temporary name and renamed into place, the indexes
-// again at every frame: a killed run leaves indexes that open, of the frames written until then.
+// Each frame file and each index is written whole under a temporary name and renamed into place. The indexes
+// are rewritten when the series has 1, 2, 4, 8… frames, when a phase starts and at the end, so that writing them
+// costs O(frames) in all rather than O(frames²): a killed run leaves indexes that open, of at least half the
+// frames written until then (a resumed run rebuilds them from the frame files).
 #include <algorithm>
 #include <cinttypes>
 #include <cmath>
@@ -137,10 +139,14 @@ class Xdmf final : public Recorder {
     // phase's modifiers) replaces it, so that no two grids of the series have the same time.
     if (!frames_.empty() && frames_.back().step == f.step) frames_.back() = f;
     else frames_.push_back(f);
-    write_indexes();
+    const size_t n = frames_.size();
+    if ((n & (n - 1)) == 0 || phase != last_phase_) write_indexes();
+    last_phase_ = phase;
   }
 
-  void finish(const Simulation&) override {}
+  void finish(const Simulation&) override {
+    if (!dir_.empty()) write_indexes();
+  }
 
   // The checkpoint keeps the number of frames written (the interface's `bytes`).
   std::string stream_name() const override { return "xdmf:" + folder_; }
@@ -245,7 +251,7 @@ class Xdmf final : public Recorder {
     });
   }
 
-  // Rewritten whole at every frame: each index is always a complete document of the frames so far.
+  // Rewritten whole: each index is always a complete document of the frames listed.
   void write_indexes() const {
     for (const char* kind : {"discs", "bonds", "walls"}) {
       std::string text = "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n  <Grid Name=\"" +
@@ -259,6 +265,7 @@ class Xdmf final : public Recorder {
   uint64_t every_;
   std::string folder_, dir_;
   std::vector<Frame> frames_;
+  std::string last_phase_;
 };
 
 }  // namespace
