@@ -241,6 +241,10 @@ void substitute_vars(YAML::Node& root, const std::string& path, SourceInfo& src)
     throw ConfigError(path + ":" + std::to_string(vars.Mark().line + 1) + ": vars: expected a map of name: value");
   auto loc = [&](const YAML::Mark& m) { return path + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1); };
   // The value $name stands for; a var may name another var, but not in a cycle.
+  // A var's own text may hold references too (`out: runs/${name}`): it is expanded where it is used, whole or
+  // inside a string alike; `depth` stops a cycle through strings (`a: x$a`).
+  std::function<YAML::Node(const YAML::Node&, const YAML::Mark&, const std::string&)> interpolate;
+  int depth = 0;
   auto value_of = [&](std::string name, const YAML::Mark& mark, const std::string& at) {
     std::string chain;
     std::vector<std::string> seen;
@@ -256,10 +260,12 @@ void substitute_vars(YAML::Node& root, const std::string& path, SourceInfo& src)
       name = whole_reference(v);
     }
     src.from_vars[at] = mark;
+    if (v.IsScalar() && v.Scalar().find('$') != std::string::npos) return interpolate(v, mark, at);
     return YAML::Clone(v);
   };
-  auto interpolate = [&](const YAML::Node& use, const std::string& at) {
-    const std::string& t = use.Scalar();
+  interpolate = [&](const YAML::Node& use, const YAML::Mark& mark, const std::string& at) {
+    if (++depth > 32) throw ConfigError(loc(mark) + ": " + at + ": a cycle of vars through strings, expected a var that has a value");
+    const std::string t = use.Scalar();
     std::string out;
     for (size_t k = 0; k < t.size(); ++k) {
       if (t[k] != '$') {
@@ -274,20 +280,21 @@ void substitute_vars(YAML::Node& root, const std::string& path, SourceInfo& src)
       const bool braced = k + 1 < t.size() && t[k + 1] == '{';
       const size_t start = k + 1 + (braced ? 1 : 0), n = var_name_length(t, start);
       if (n == 0 || (braced && (start + n >= t.size() || t[start + n] != '}')))
-        throw ConfigError(loc(use.Mark()) + ": " + at + ": '$' must start a var ($name or ${name}); write $$ for a literal $");
+        throw ConfigError(loc(mark) + ": " + at + ": '$' must start a var ($name or ${name}); write $$ for a literal $");
       const std::string name = t.substr(start, n);
-      const YAML::Node v = value_of(name, use.Mark(), at);
+      const YAML::Node v = value_of(name, mark, at);
       if (!v.IsScalar())
-        throw ConfigError(loc(use.Mark()) + ": " + at + ": the var '" + name + "' is " + type_name(v) +
+        throw ConfigError(loc(mark) + ": " + at + ": the var '" + name + "' is " + type_name(v) +
                           "; only a single value can go inside a string");
       out += v.Scalar();
       k = start + n - 1 + (braced ? 1 : 0);
     }
+    --depth;
     return YAML::Node(out);
   };
   std::function<void(YAML::Node&, const std::string&)> substitute = [&](YAML::Node& slot, const std::string& at) {
     if (const std::string name = whole_reference(slot); !name.empty()) slot = value_of(name, slot.Mark(), at);
-    else if (slot.IsScalar() && slot.Scalar().find('$') != std::string::npos) slot = interpolate(slot, at);
+    else if (slot.IsScalar() && slot.Scalar().find('$') != std::string::npos) slot = interpolate(slot, slot.Mark(), at);
   };
   std::function<void(YAML::Node, const std::string&)> walk = [&](YAML::Node n, const std::string& at) {
     if (n.IsMap()) {

@@ -14,6 +14,8 @@ struct Line {
   std::string name;
   std::vector<double> x, y;
   bool markers = false;  // points as circles (break points, envelope points) instead of a polyline
+  int colour = -1;       // palette index (-1: the line's own index), so that related lines can share a colour
+  bool dashed = false;
 };
 
 struct Chart {
@@ -102,13 +104,15 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
     std::string pts;
     for (size_t q = 0; q < l.x.size(); ++q)
       if (std::isfinite(l.x[q]) && std::isfinite(l.y[q])) pts += num(px(l.x[q])) + "," + num(py(l.y[q])) + " ";
+    const std::string colour = detail::color(l.colour >= 0 ? size_t(l.colour) : k);
     if (l.markers) {
       for (size_t q = 0; q < l.x.size(); ++q)
         if (std::isfinite(l.x[q]) && std::isfinite(l.y[q]))
           s += "<circle cx='" + num(px(l.x[q])) + "' cy='" + num(py(l.y[q])) + "' r='4' fill='none' stroke='" +
-               detail::color(k) + "' stroke-width='2'/>\n";
+               colour + "' stroke-width='2'/>\n";
     } else {
-      s += "<polyline fill='none' stroke='" + std::string(detail::color(k)) + "' stroke-width='1.5' points='" + pts + "'/>\n";
+      s += "<polyline fill='none' stroke='" + colour + "' stroke-width='1.5'" + (l.dashed ? " stroke-dasharray='6,3'" : "") +
+           " points='" + pts + "'/>\n";
     }
   }
   if (!c.right.empty()) {
@@ -137,7 +141,9 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
   }
   // The legend, on a white box, in whichever corner of the plot covers the fewest plotted points and labels.
   std::vector<std::pair<std::string, std::string>> legend;  // text, colour
-  for (size_t k = 0; k < c.lines.size(); ++k) legend.push_back({c.lines[k].name, detail::color(k)});
+  for (size_t k = 0; k < c.lines.size(); ++k)
+    legend.push_back({c.lines[k].name + (c.lines[k].dashed ? " (dashed)" : ""),
+                      detail::color(c.lines[k].colour >= 0 ? size_t(c.lines[k].colour) : k)});
   for (const Line& l : c.right) legend.push_back({l.name + " (right axis, dashed)", "#555"});
   if (!legend.empty()) {
     size_t longest = 0;

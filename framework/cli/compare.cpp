@@ -177,8 +177,9 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
       c.lines.push_back({laws[k], cp.strain, cp.stress});
       std::vector<double> volumetric(cp.strain.size());
       for (size_t i = 0; i < volumetric.size(); ++i) volumetric[i] = cp.strain[i] + cp.lateral[i];
-      sides.lines.push_back({laws[k] + " lateral", cp.lateral, cp.stress});
-      sides.lines.push_back({laws[k] + " volumetric", volumetric, cp.stress});
+      // A law's two curves in its colour, the volumetric one dashed.
+      sides.lines.push_back({laws[k] + " lateral", cp.lateral, cp.stress, false, int(k), false});
+      sides.lines.push_back({laws[k] + " volumetric", volumetric, cp.stress, false, int(k), true});
     }
     charts.push_back(c);
     if (kind == "compression" && !sides.lines.empty()) charts.push_back(sides);

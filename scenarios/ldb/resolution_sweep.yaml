@@ -1,6 +1,8 @@
 # The shipped jiang_bond set on the main job at three resolutions (discs about 827, 3,300 and 13,200; the same
-# r_max/r_min = 1.66), seeds 1–5: how far the macro figures depend on the disc size. Each seed builds its own
-# specimen, so the finest point takes about ten minutes a seed (genesis included).
+# r_max/r_min = 1.66), seeds 1–5: how far the macro figures depend on the disc size. One packing per resolution
+# (specimen.yaml has its own seed, 7); the seeds draw the bonds' strength scatter and which pairs stay unbonded.
+# Building the finest specimen takes 10–15 minutes, each of its runs about 3 minutes of CPU.
+# The measured table: scenarios/ldb/measured/resolution_sweep/.
 #   rockdem sweep scenarios/ldb/resolution_sweep.yaml --jobs 2
 sweep: ldb_resolution
 description: jiang_bond on the main job at r_min 0.6, 0.3 and 0.15 mm, seeds 1–5.

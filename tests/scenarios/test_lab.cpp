@@ -302,5 +302,5 @@ TEST_CASE("compare: a single biaxial test tables every figure of its report, law
   // The picture overlays the lateral and volumetric curves of both laws beside the axial ones.
   const std::string svg = test::read_text(out + "/compare.svg");
   CHECK_THAT(svg, Catch::Contains("biaxial: lateral and volumetric") && Catch::Contains(">jiang_bond lateral<") &&
-                      Catch::Contains(">parallel_bond volumetric<"));
+                      Catch::Contains(">parallel_bond volumetric (dashed)<"));
 }

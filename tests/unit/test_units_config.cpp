@@ -64,8 +64,11 @@ TEST_CASE("units: every SI prefix on every SI unit, the micro sign, and the fiel
 TEST_CASE("vars: $name inside a string takes the var's text; a whole $name its value; $$ is a dollar", "[config]") {
   const std::string dir = test::temp_dir("vars_in_strings");
   std::filesystem::create_directories(dir);
-  test::write_text(dir + "/s.yaml", R"(vars: {n: 12, chain: beam, size: 2 mm, alias: $size, list: [1, 2]}
+  test::write_text(dir + "/s.yaml", R"(vars: {n: 12, chain: beam, size: 2 mm, alias: $size, list: [1, 2], stem: "${chain}$n", cost: "$$3"}
 file: chain$n.txt
+whole: $stem
+inside: a_${stem}_b
+money: $cost and ${cost}
 name: ${chain}_${n}_of_$size
 price: $$5 and $$n
 radius: $alias
@@ -73,6 +76,10 @@ many: [$n, "r=${n}mm"]
 )");
   const ConfigNode root = ConfigTree::load_file(dir + "/s.yaml");
   CHECK(root.child("file").as_string() == "chain12.txt");
+  // A var's own references are expanded where it is used, whole or inside a string alike.
+  CHECK(root.child("whole").as_string() == "beam12");
+  CHECK(root.child("inside").as_string() == "a_beam12_b");
+  CHECK(root.child("money").as_string() == "$3 and $3");
   CHECK(root.child("name").as_string() == "beam_12_of_2 mm");
   CHECK(root.child("price").as_string() == "$5 and $n");
   CHECK(root.child("radius").as_number(units::length) == Approx(2e-3));
@@ -82,10 +89,11 @@ many: [$n, "r=${n}mm"]
       {"file: chain$m.txt", "no variable 'm' in vars"},
       {"file: a$list", "the var 'list' is a list; only a single value can go inside a string"},
       {"file: cost 5$", "'$' must start a var"},
-      {"file: ${n", "'$' must start a var"}};
+      {"file: ${n", "'$' must start a var"},
+      {"file: $loop", "a cycle of vars through strings"}};
   for (const auto& [line, message] : bad) {
     INFO(line);
-    test::write_text(dir + "/bad.yaml", std::string("vars: {n: 1, list: [1, 2]}\n") + line + "\n");
+    test::write_text(dir + "/bad.yaml", std::string("vars: {n: 1, list: [1, 2], loop: \"x$loop\"}\n") + line + "\n");
     try {
       ConfigTree::load_file(dir + "/bad.yaml");
       FAIL("accepted");
