@@ -32,6 +32,17 @@ inline std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
+// Text as SVG holds it: a label such as "lateral < 0" must not open a tag.
+inline std::string text(const std::string& raw) {
+  std::string out;
+  for (char ch : raw) {
+    if (ch == '<') out += "&lt;";
+    else if (ch == '>') out += "&gt;";
+    else if (ch == '&') out += "&amp;";
+    else out += ch;
+  }
+  return out;
+}
 inline double nice_step(double span, int target) {
   double raw = span / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
   for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
@@ -67,7 +78,7 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
   auto px = [&](double x) { return L + (x - xmin) / (xmax - xmin) * (R - L); };
   auto py = [&](double y) { return B - (y - ymin) / (ymax - ymin) * (B - T); };
   std::string s;
-  s += "<text x='" + num((L + R) / 2) + "' y='" + num(y0 + 18) + "' text-anchor='middle' font-size='14'>" + c.title + "</text>\n";
+  s += "<text x='" + num((L + R) / 2) + "' y='" + num(y0 + 18) + "' text-anchor='middle' font-size='14'>" + detail::text(c.title) + "</text>\n";
   s += "<rect x='" + num(L) + "' y='" + num(T) + "' width='" + num(R - L) + "' height='" + num(B - T) +
        "' fill='none' stroke='#444'/>\n";
   auto tick = [](double v, double step) { return std::abs(v) < 1e-9 * step ? 0.0 : v; };  // no "-2.8e-17"
@@ -79,9 +90,9 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
     s += "<line x1='" + num(L) + "' y1='" + num(py(y)) + "' x2='" + num(R) + "' y2='" + num(py(y)) + "' stroke='#ddd'/>\n";
     s += "<text x='" + num(L - 5) + "' y='" + num(py(y) + 4) + "' text-anchor='end' font-size='11'>" + num(tick(y, ys)) + "</text>\n";
   }
-  s += "<text x='" + num((L + R) / 2) + "' y='" + num(B + 35) + "' text-anchor='middle' font-size='12'>" + c.x_label + "</text>\n";
+  s += "<text x='" + num((L + R) / 2) + "' y='" + num(B + 35) + "' text-anchor='middle' font-size='12'>" + detail::text(c.x_label) + "</text>\n";
   s += "<text transform='translate(" + num(x0 + 15) + "," + num((T + B) / 2) + ") rotate(-90)' text-anchor='middle' font-size='12'>" +
-       c.y_label + "</text>\n";
+       detail::text(c.y_label) + "</text>\n";
   for (size_t m = 0; m < c.marks.size(); ++m) {
     const auto& [x, label] = c.marks[m];
     if (!std::isfinite(x) || x < xmin || x > xmax) continue;
@@ -91,7 +102,7 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
     // it stays inside the plot.
     const bool near_right = px(x) > R - 90;
     s += "<text x='" + num(px(x) + (near_right ? -3 : 3)) + "' y='" + num(T + 12 + 11 * double(m % 4)) + "'" +
-         (near_right ? " text-anchor='end'" : "") + " font-size='10' fill='#555'>" + label + "</text>\n";
+         (near_right ? " text-anchor='end'" : "") + " font-size='10' fill='#555'>" + detail::text(label) + "</text>\n";
   }
   std::vector<std::pair<double, double>> drawn;  // every plotted point and label, in pixels, to place the legend
   for (size_t m = 0; m < c.marks.size(); ++m)
@@ -127,7 +138,7 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
     for (double y = 0; y <= y2max + 0.5 * y2s; y += y2s)
       s += "<text x='" + num(R + 5) + "' y='" + num(py2(y) + 4) + "' font-size='11' fill='#555'>" + num(y) + "</text>\n";
     s += "<text transform='translate(" + num(x0 + w - 12) + "," + num((T + B) / 2) + ") rotate(90)' text-anchor='middle' font-size='12' fill='#555'>" +
-         c.y2_label + "</text>\n";
+         detail::text(c.y2_label) + "</text>\n";
     for (size_t k = 0; k < c.right.size(); ++k) {
       const Line& l = c.right[k];
       std::string pts;
@@ -162,7 +173,7 @@ inline std::string draw(const Chart& c, double x0, double y0, double w, double h
          "' fill='white' fill-opacity='0.85' stroke='#ccc'/>\n";
     for (size_t k = 0; k < legend.size(); ++k)
       s += "<text x='" + num(left + box_w - 6) + "' y='" + num(top + 16 + 14 * double(k)) + "' text-anchor='end' font-size='11' fill='" +
-           legend[k].second + "'>" + legend[k].first + "</text>\n";
+           legend[k].second + "'>" + detail::text(legend[k].first) + "</text>\n";
   }
   return s;
 }

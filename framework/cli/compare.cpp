@@ -170,7 +170,7 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
     svg::Chart c{per_law[0][t].name, "axial strain [%]", kind == "compression" ? "axial stress [MPa]" : "stress [MPa]", {}, {}};
     // Under compression the lateral and volumetric strains show what the axial curve hides: dilatancy, the
     // crack damage stress at the volumetric reversal, a split specimen's spread.
-    svg::Chart sides{per_law[0][t].name + ": lateral and volumetric", "strain [%] (lateral < 0: widening)", "axial stress [MPa]", {}, {}};
+    svg::Chart sides{per_law[0][t].name + ": lateral and volumetric", "strain [%] (lateral negative: widening)", "axial stress [MPa]", {}, {}};
     for (size_t k = 0; k < laws.size(); ++k) {
       if (!per_law[k][t].error.empty()) continue;
       const CurvePoints cp = read_curve(per_law[k][t].dir);

@@ -301,6 +301,8 @@ TEST_CASE("compare: a single biaxial test tables every figure of its report, law
   CHECK_THAT(test::read_text(out + "/compare.md"), Catch::Contains("| `sigma_cd` |"));
   // The picture overlays the lateral and volumetric curves of both laws beside the axial ones.
   const std::string svg = test::read_text(out + "/compare.svg");
+  // Well-formed enough for a browser: no text that opens a tag (a label "lateral < 0" once did).
+  CHECK_FALSE(std::regex_search(svg, std::regex("<[^a-zA-Z/?!]")));
   CHECK_THAT(svg, Catch::Contains("biaxial: lateral and volumetric") && Catch::Contains(">jiang_bond lateral<") &&
                       Catch::Contains(">parallel_bond volumetric (dashed)<"));
 }
