@@ -68,6 +68,16 @@ CliResult kill_in_phase(const std::string& args, const std::string& out, int pha
 // The same, then resumes it. Returns the resume's result.
 CliResult kill_in_phase_then_resume(const std::string& args, const std::string& out, int phase);
 
+// The state a run saved (run.h5, a checkpoint): positions, velocities, the step and time. The law only has to
+// accept the file's contact state, so any will do.
+inline Scene load_saved_scene(const std::string& path) {
+  Simulation sim;
+  sim.contacts = make_law("linear", "{kn: 1.0e5}");
+  std::string note;
+  load_state(path, sim, note);
+  return std::move(sim.scene);
+}
+
 // Per process: CTest runs test cases in parallel processes, each must have its own folders.
 inline std::string temp_dir(const std::string& name) {
   auto dir = std::filesystem::temp_directory_path() / ("rockdem_test_" + std::to_string(getpid()) + "_" + name);

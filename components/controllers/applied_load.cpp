@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/controllers/wall_selection.hpp"
 #include "framework/errors.hpp"
 #include "framework/controller.hpp"
 #include "framework/registry.hpp"
@@ -28,11 +29,11 @@ class AppliedLoad final : public Controller {
   explicit AppliedLoad(LoadSpec s) : s_(std::move(s)) {}
 
   void begin(Scene& scene) override {
-    take_members(scene);
+    members_ = group_members(scene, s_.bit, s_.group, "applied_load");
     t0_ = scene.time;
   }
   void resume(Scene& scene, const std::vector<double>& saved) override {
-    take_members(scene);
+    members_ = group_members(scene, s_.bit, s_.group, "applied_load");
     if (saved.size() != 1) throw ConfigError("applied_load: the checkpoint does not hold the time the load started");
     t0_ = saved[0];
   }
@@ -68,14 +69,6 @@ class AppliedLoad final : public Controller {
   }
 
  private:
-  void take_members(const Scene& scene) {
-    const Particles& p = scene.particles;
-    members_.clear();
-    for (uint32_t i = 0; i < p.size(); ++i)
-      if (p.groups[i] & s_.bit) members_.push_back(i);
-    if (members_.empty()) throw ConfigError("applied_load: group '" + s_.group + "' holds no particles");
-  }
-
   LoadSpec s_;
   std::vector<uint32_t> members_;
   double t0_ = 0;

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/controllers/wall_selection.hpp"
 #include "framework/errors.hpp"
 #include "framework/controller.hpp"
 #include "framework/registry.hpp"
@@ -28,10 +29,7 @@ class Clamp final : public Controller {
 
   void begin(Scene& scene) override {
     Particles& p = scene.particles;
-    members_.clear();
-    for (uint32_t i = 0; i < p.size(); ++i)
-      if (p.groups[i] & s_.bit) members_.push_back(i);
-    if (members_.empty()) throw ConfigError("clamp: group '" + s_.group + "' holds no particles");
+    members_ = group_members(scene, s_.bit, s_.group, "clamp");
     held_before_.clear();
     for (uint32_t i : members_) {
       held_before_.push_back(p.fixed[i]);

@@ -1,4 +1,6 @@
 #pragma once
+// What a controller acts on, resolved when its phase begins: walls by name, discs by group.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,16 @@ inline std::vector<int> resolve_walls(const Scene& scene, const std::vector<std:
     }
     out.push_back(w);
   }
+  return out;
+}
+
+// The discs of a named group, resolved when the phase begins, like the walls; a group with none is an error.
+inline std::vector<uint32_t> group_members(const Scene& scene, uint64_t bit, const std::string& group, const std::string& who) {
+  std::vector<uint32_t> out;
+  const Particles& p = scene.particles;
+  for (uint32_t i = 0; i < p.size(); ++i)
+    if (p.groups[i] & bit) out.push_back(i);
+  if (out.empty()) throw ConfigError(who + ": group '" + group + "' holds no particles");
   return out;
 }
 

@@ -142,11 +142,7 @@ TEST_CASE("determinism: 1 and 2 threads give bit-identical states", "[e2e][threa
                            std::to_string(threads) + " --quiet --out " + out);
     INFO(r.output);
     REQUIRE(r.status == 0);
-    Simulation sim;
-    sim.contacts = test::make_law("linear", "{kn: 1.0e5}");
-    std::string note;
-    load_state(out + "/run.h5", sim, note);
-    positions.push_back(sim.scene.particles.pos);
+    positions.push_back(test::load_saved_scene(out + "/run.h5").particles.pos);
     series.push_back(test::read_text(out + "/series.csv"));
   }
   REQUIRE(positions[0].size() == 10000);

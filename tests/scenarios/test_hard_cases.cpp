@@ -197,15 +197,12 @@ phases: [{name: fly, escape_margin: 5 mm, stop: {time: 3 ms}}]
   const std::string log = test::read_text(dir + "/freeze/log.txt");
   CHECK_THAT(log, Catch::Contains("1 disc left the box") && Catch::Contains("frozen where they left it") &&
                       Catch::Contains("1 discs frozen outside the box"));
-  Simulation sim;
-  sim.contacts = test::make_law("linear", "{kn: 1.0e9}");
-  std::string note;
-  load_state(dir + "/freeze/run.h5", sim, note);
-  const auto& p = sim.scene.particles;
+  const Scene scene = test::load_saved_scene(dir + "/freeze/run.h5");
+  const auto& p = scene.particles;
   // The box's right edge: the discs span −1 to 6 mm (7 mm), the platens end 0.2 × 7 mm = 1.4 mm beyond at
   // 7.4 mm, and the margin adds 5 mm: 12.4 mm. The disc is frozen at the first check past it.
   CHECK(p.pos[1].x() > 0.0124);
-  CHECK(p.pos[1].x() < 0.0124 + 256 * sim.scene.dt * 5 + 1e-9);
+  CHECK(p.pos[1].x() < 0.0124 + 256 * scene.dt * 5 + 1e-9);
   CHECK(p.vel[1].norm() == 0);
   CHECK(p.pos[0].x() == 0);  // the other disc untouched
   auto stopped = test::run_cli("run " + dir + "/escape.yaml --quiet --set phases.0.escape=stop --out " + dir + "/stop");

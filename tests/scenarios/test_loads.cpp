@@ -38,7 +38,7 @@ phases:
 }
 
 struct Ended {
-  Simulation sim;
+  Scene scene;
   std::string log;
 };
 
@@ -50,12 +50,7 @@ Ended run_pair(const std::string& name, const std::string& controllers, const st
   auto r = test::run_cli("run " + dir + "/pair.yaml --quiet --out " + dir + "/run");
   INFO(r.output);
   REQUIRE(r.status == 0);
-  Ended e;
-  e.sim.contacts = test::make_law("linear", "{kn: 1.0e5}");
-  std::string note;
-  load_state(dir + "/run/run.h5", e.sim, note);
-  e.log = test::read_text(dir + "/run/log.txt");
-  return e;
+  return {test::load_saved_scene(dir + "/run/run.h5"), test::read_text(dir + "/run/log.txt")};
 }
 
 }  // namespace
@@ -63,7 +58,7 @@ Ended run_pair(const std::string& name, const std::string& controllers, const st
 TEST_CASE("applied_load: a force on a bonded disc held at the other end stretches the bond by F/(k̄n·Ā)", "[e2e][loads]") {
   const double force = 100;  // a bond stress of 5 MPa, half its strength
   Ended e = run_pair("load_tension", "[{kind: clamp, group: root}, {kind: applied_load, group: tip, force_x: 100 N, ramp: 0.1 ms}]");
-  const auto& p = e.sim.scene.particles;
+  const auto& p = e.scene.particles;
   REQUIRE(p.size() == 2);
   CHECK(p.pos[0].x() == 0);  // clamped: not moved at all
   CHECK(p.pos[0].y() == 0);
@@ -71,7 +66,7 @@ TEST_CASE("applied_load: a force on a bonded disc held at the other end stretche
   CHECK(stretch == Approx(force / (kn_bar * area)).epsilon(0.005));
   CHECK(std::abs(p.pos[1].y()) < 1e-12);
   // The equilibrium stop ended the phase: the clamped disc's reaction is not an imbalance.
-  CHECK(e.sim.scene.step < 400000);
+  CHECK(e.scene.step < 400000);
   CHECK_THAT(e.log, Catch::Contains("(equilibrium") && Catch::Contains("clamp root: force on the clamped discs"));
 }
 
@@ -80,18 +75,18 @@ TEST_CASE("applied_load: a moment on a disc held in translation turns it against
   // force acts on the lever r: M = (k̄n·Ī + k̄s·Ā·r²)·θ.
   const double moment = 0.01;
   Ended e = run_pair("load_moment", "[{kind: clamp, group: root}, {kind: clamp, group: tip, dofs: [x, y]}, {kind: applied_load, group: tip, moment: 0.01 N*m, ramp: 0.1 ms}]");
-  const auto& p = e.sim.scene.particles;
+  const auto& p = e.scene.particles;
   const double lever = 0.5 * 0.0020002;  // the contact point lies midway
   CHECK(p.angle[1] == Approx(moment / (kn_bar * inertia + ks_bar * area * lever * lever)).epsilon(0.005));
   CHECK(p.angle[0] == 0);
   CHECK(p.pos[1].x() == 0.0020002);
-  CHECK(e.sim.scene.step < 400000);
+  CHECK(e.scene.step < 400000);
 }
 
 TEST_CASE("clamp: the held component moves at the imposed velocity, exactly; the free ones are integrated", "[e2e][loads]") {
   Ended e = run_pair("clamp_velocity", "[{kind: clamp, group: root}, {kind: clamp, group: tip, dofs: [y], velocity_y: 1 mm/s}]", "{time: 0.2 ms}");
-  const auto& p = e.sim.scene.particles;
-  CHECK(p.pos[1].y() == Approx(1e-3 * e.sim.scene.time).epsilon(1e-9));
+  const auto& p = e.scene.particles;
+  CHECK(p.pos[1].y() == Approx(1e-3 * e.scene.time).epsilon(1e-9));
   CHECK(p.pos[0].y() == 0);
   // The bond pulls the tip back towards the root as it is carried sideways, and turns it.
   CHECK(p.pos[1].x() < 0.0020002);
@@ -113,11 +108,8 @@ phases: [{name: fly, stop: {steps: 1000}}]
   auto r = test::run_cli("run " + dir + "/free.yaml --quiet --out " + dir + "/run");
   INFO(r.output);
   REQUIRE(r.status == 0);
-  Simulation sim;
-  sim.contacts = test::make_law("linear", "{kn: 1.0e5}");
-  std::string note;
-  load_state(dir + "/run/run.h5", sim, note);
-  const auto& p = sim.scene.particles;
+  const Scene scene = test::load_saved_scene(dir + "/run/run.h5");
+  const auto& p = scene.particles;
   // Free flight for 1 s (no bonds, the discs apart): x = 2 mm/s · 1 s, y = −1 mm/s · 1 s; the spin, 3 rad/s,
   // is read without a unit scale and turns the disc by 3 rad.
   CHECK(p.pos[0].x() == Approx(2e-3).epsilon(1e-9));
