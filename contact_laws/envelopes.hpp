@@ -37,6 +37,20 @@ struct Envelope {
     return scale * chi * std::pow(1 - chi, exponent);
   }
 
+  // A value never above shear(), cheaper to compute. For `log`, ln(1/χ) = −ln(1 − y) ≥ y + y²/2 + y³/3 with
+  // y = 1 − χ (the first terms of a series of positive terms), less a relative margin far wider than the
+  // rounding of the logarithm (0 very near crushing, where that rounding is no longer small against y). A bonded
+  // contact whose shear force is below it cannot break in shear, so the law skips the logarithm for it (most
+  // bonds, most steps) with the same result. The other shapes are cheap or have no simple bound: theirs is the
+  // strength itself.
+  double shear_lower_bound(double fn, double rt, double rc, double rs) const {
+    if (kind != EnvelopeKind::log) return shear(fn, rt, rc, rs);
+    if (fn <= -rt || fn >= rc) return 0;
+    const double chi = (fn + rt) / (rc + rt), y = 1 - chi;
+    if (y < 1e-4) return 0;
+    return (1 - 1e-9) * rs * std::numbers::e * chi * (y * (1 + y * (0.5 + y * (1.0 / 3))));
+  }
+
   // Shear strength for normal force fn (compression positive). rs: the peak (log, teardrop), the strength
   // at F_n = 0 (thin), the strength (constant) or the cohesion force c_b·B·t (mohr_coulomb).
   double shear(double fn, double rt, double rc, double rs) const {

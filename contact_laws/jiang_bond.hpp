@@ -167,9 +167,11 @@ struct JiangBondLaw {
       } else if (fn >= rc) {
         mode = BreakMode::compression;
       } else {
-        const double rs = p.envelope.shear(fn, rt, rc, p.tau * bt);
-        const double rr = rolling_strength(p, fn, rt, rc, rs, b);
-        if (!p.elliptic) {
+        if (!p.elliptic && p.plastic_rolling && std::abs(fs) < p.envelope.shear_lower_bound(fn, rt, rc, p.tau * bt)) {
+          // Far enough inside the shear envelope that R_s need not be evaluated; R_r does not depend on it.
+          if (std::abs(m) >= rolling_strength(p, fn, rt, rc, 0, b)) mode = BreakMode::rolling;
+        } else if (const double rs = p.envelope.shear(fn, rt, rc, p.tau * bt), rr = rolling_strength(p, fn, rt, rc, rs, b);
+                   !p.elliptic) {
           if (std::abs(fs) >= rs) mode = BreakMode::shear;
           else if (std::abs(m) >= rr) mode = BreakMode::rolling;
         } else {

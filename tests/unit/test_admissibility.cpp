@@ -2,10 +2,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
 #include "contact_laws/admissibility.hpp"
 #include "contact_laws/jiang_bond.hpp"
 #include "contact_laws/parallel_bond.hpp"
+#include "framework/random.hpp"
 
 using namespace rockdem;
 
@@ -89,4 +91,56 @@ TEST_CASE("admissibility: parallel_bond within Potyondy & Cundall's definitions"
   CHECK(ParallelBondLaw::admissibility(p).empty());
   p.radius_multiplier = 1.5;
   CHECK(names(ParallelBondLaw::admissibility(p), "radius_multiplier"));
+}
+
+// The law skips the logarithm of the `log` envelope when the shear force is below a cheap lower bound; the
+// bound must never exceed the envelope, or a bond that should break in shear would not.
+TEST_CASE("envelopes: the cheap lower bound never exceeds the shear strength, and the law decides as without it", "[laws]") {
+  const double rt = 3.0, rc = 40.0, rs = 7.0;
+  for (const char* kind : {"log", "thin", "teardrop", "constant"}) {
+    const JiangBondLaw::Params p = jiang(1, 10, 2, 0.5, kind, true);
+    INFO(kind);
+    double at_peak = 0, at_tenth = 0;
+    for (int k = 1; k < 200000; ++k) {
+      // Dense near both ends, where ln(1/χ) and 1 − χ meet or vanish.
+      const double u = double(k) / 200000, chi = u < 0.5 ? std::pow(2 * u, 6) / 2 : 1 - std::pow(2 * (1 - u), 6) / 2;
+      const double fn = chi * (rc + rt) - rt;
+      const double exact = p.envelope.shear(fn, rt, rc, rs), bound = p.envelope.shear_lower_bound(fn, rt, rc, rs);
+      REQUIRE(bound <= exact);
+      if (std::abs(chi - 1 / std::numbers::e) < 1e-3) at_peak = bound / exact;
+      if (std::abs(chi - 0.1) < 1e-3) at_tenth = bound / exact;
+    }
+    // Close enough to spare most evaluations: 0.92 of the strength at its peak, 0.67 at χ = 0.1.
+    CHECK(at_peak > 0.9);
+    CHECK(at_tenth > 0.65);
+  }
+  // The law's decision with the shortcut equals the decision from the exact envelope, over random loads.
+  JiangBondLaw::Params p = jiang(5e6, 100e6, 20e6, 0.5, "log", true);
+  p.k.kn = 1e10, p.k.ks = 5e9, p.thickness = 1e-3;
+  Random rng(3);
+  int shear_breaks = 0, kept = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    ContactKinematics k{};
+    k.ri = k.rj = 1e-3;
+    k.dt = 1e-8;
+    const double b = p.width_factor * k.mean_radius(), bt = b * p.thickness;
+    const double rt_b = p.sigma_t * bt, rc_b = p.sigma_c * bt;
+    const double fn = (rng.uniform() * 1.2 - 0.1) * (rc_b + rt_b) - rt_b;
+    k.overlap = fn / p.k.kn;
+    JiangBondLaw::State s{};
+    JiangBondLaw::make_bond(s, 0, 1);
+    s.fs = (rng.uniform() * 2 - 1) * 1.2 * p.tau * bt;
+    const double fs_in = s.fs;
+    const ContactForce f = JiangBondLaw::force(k, s, p);
+    const double exact = p.envelope.shear(fn, rt_b, rc_b, p.tau * bt);
+    const bool inside = fn > -rt_b && fn < rc_b;
+    if (inside && std::abs(f.fs) > 0 && f.broke == BreakMode::none) ++kept;
+    if (inside) {
+      INFO("trial " << trial << " fn " << fn << " fs " << fs_in);
+      CHECK((f.broke == BreakMode::shear) == (std::abs(fs_in) >= exact));
+      shear_breaks += f.broke == BreakMode::shear;
+    }
+  }
+  CHECK(shear_breaks > 1000);
+  CHECK(kept > 1000);
 }
