@@ -4,6 +4,7 @@
 // rebuilds by a merge. Included only where laws are instantiated (contact_laws/register.cpp): the rest of
 // the engine sees the ContactModel interface.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "framework/config.hpp"
+#include "framework/contact_chunks.hpp"
 #include "framework/contact_geometry.hpp"
 #include "framework/contact_model.hpp"
 #include "framework/neighbor.hpp"
@@ -57,7 +59,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
     merge(pairs_, state_, nl.particle_pairs());
     merge(wall_pairs_, wall_state_, nl.wall_pairs());
     pair_sets_version_ = ~uint64_t(0);
-    chunk_threads_ = 0;
+    chunks_.invalidate();
   }
 
   void compute(Scene& scene, int threads) override {
@@ -78,6 +80,8 @@ class ContactForces final : public ContactModel, public ContactProbe {
     Vec2* force = p.force.data();
     double* torque = p.torque.data();
     const size_t nc = pairs_.size();
+    std::fill(p.force.begin(), p.force.end(), Vec2::Zero());
+    std::fill(p.torque.begin(), p.torque.end(), 0.0);
     // A local copy: the compiler can keep the parameters in registers, as nothing written here aliases them.
     const typename Law::Params base = pp_;
     const bool grouped = !pair_rules_.empty();
@@ -115,28 +119,30 @@ class ContactForces final : public ContactModel, public ContactProbe {
     return true;
   }
 
-  // Contacts are split into one contiguous chunk per thread, each run like the serial pass. A particle is
-  // written directly only by the lowest chunk that touches it (its owner); a higher chunk leaves its share
-  // for that particle in a slot, and the slots are added afterwards in contact order. Every particle thus
-  // receives its contributions in ascending contact order, as in the serial pass: the sums are bit-identical.
+  // One contiguous chunk of contacts per thread, each run like the serial pass; how the chunks are cut and why
+  // the result does not depend on it: framework/contact_chunks.hpp.
   void particle_forces_parallel(Particles& p, double dt, int threads) {
-    if (chunk_threads_ != threads || owner_.size() != p.size()) plan_chunks(p.size(), threads);
+    chunks_.prepare(pairs_, p.size(), threads);
     const uint32_t* fi = pairs_.first.data();
     const uint32_t* fj = pairs_.second.data();
     State* st = state_.data();
     Vec2* force = p.force.data();
     double* torque = p.torque.data();
-    const uint8_t* owner = owner_.data();
+    const uint8_t* owner = chunks_.owners();
     const typename Law::Params base = pp_;
     const bool grouped = !pair_rules_.empty();
 #pragma omp parallel num_threads(threads)
     {
 #pragma omp for schedule(static, 1)
       for (int t = 0; t < threads; ++t) {
-        std::vector<Slot>& slots = slots_[size_t(t)];
-        std::vector<BondEvent>& chunk_events = chunk_events_[size_t(t)];
+        const auto started = std::chrono::steady_clock::now();
+        for (const uint32_t k : chunks_.owned(t)) force[k].setZero(), torque[k] = 0;
+        if (t == 0)
+          for (const uint32_t k : chunks_.untouched()) force[k].setZero(), torque[k] = 0;
+        std::vector<ContactChunks::Slot>& slots = chunks_.slots(t);
+        std::vector<BondEvent>& chunk_events = chunks_.events(t);
         slots.clear();
-        for (size_t c = chunk_start_[size_t(t)]; c < chunk_start_[size_t(t) + 1]; ++c) {
+        for (size_t c = chunks_.begin(t); c < chunks_.end(t); ++c) {
           const uint32_t i = fi[c], j = fj[c];
           Vec2 fj_vec;
           double ti, tj;
@@ -154,14 +160,16 @@ class ContactForces final : public ContactModel, public ContactProbe {
             slots.push_back({i, -fj_vec, ti});
           }
         }
+        chunks_.add_seconds(t, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
       }
     }
-    for (auto& ce : chunk_events_) {
+    for (int t = 0; t < threads; ++t) {
+      std::vector<BondEvent>& ce = chunks_.events(t);
       events_.insert(events_.end(), ce.begin(), ce.end());
       ce.clear();
     }
     for (int t = 1; t < threads; ++t)
-      for (const Slot& sl : slots_[size_t(t)]) {
+      for (const ContactChunks::Slot& sl : chunks_.slots(t)) {
         force[sl.particle] += sl.force;
         torque[sl.particle] += sl.torque;
       }
@@ -395,7 +403,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
     pl.second = b.second;
     st.resize(pl.size());
     if (!st.empty()) std::memcpy(st.data(), b.values.data(), st.size() * sizeof(State));
-    chunk_threads_ = 0;
+    chunks_.invalidate();
     pair_sets_version_ = ~uint64_t(0);
   }
 
@@ -439,26 +447,6 @@ class ContactForces final : public ContactModel, public ContactProbe {
     state = std::move(out_state);
   }
 
-  struct Slot {
-    uint32_t particle;
-    Vec2 force;
-    double torque;
-  };
-
-  void plan_chunks(size_t n, int threads) {
-    chunk_threads_ = threads;
-    chunk_start_.assign(size_t(threads) + 1, 0);
-    for (int t = 0; t <= threads; ++t) chunk_start_[size_t(t)] = pairs_.size() * size_t(t) / size_t(threads);
-    owner_.assign(n, uint8_t(255));
-    for (int t = threads - 1; t >= 0; --t)
-      for (size_t c = chunk_start_[size_t(t)]; c < chunk_start_[size_t(t) + 1]; ++c) {
-        owner_[pairs_.first[c]] = uint8_t(t);
-        owner_[pairs_.second[c]] = uint8_t(t);
-      }
-    slots_.resize(size_t(threads));
-    chunk_events_.resize(size_t(threads));
-  }
-
   static BondEvent event(const Particles& p, uint32_t i, uint32_t j, const Vec2& n, const ContactKinematics& k,
                          const ContactForce& f) {
     BondEvent e;
@@ -487,12 +475,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
   mutable uint64_t pair_sets_version_ = ~uint64_t(0);
   PairList pairs_, wall_pairs_;
   std::vector<State> state_, wall_state_;
-  // Threaded pass: contact chunk bounds, each particle's owning chunk, per-chunk slots (reused every step).
-  int chunk_threads_ = 0;
-  std::vector<size_t> chunk_start_;
-  std::vector<uint8_t> owner_;
-  std::vector<std::vector<Slot>> slots_;
-  std::vector<std::vector<BondEvent>> chunk_events_;
+  ContactChunks chunks_;  // the threaded pass's split of the contacts
 };
 
 }  // namespace rockdem

@@ -112,7 +112,8 @@ class ContactModel {
   virtual bool needs_rotation() const = 0;
   // Merge stored state into the new candidate lists (state of pairs that stay is kept).
   virtual void sync(const NeighborList& nl) = 0;
-  // threads > 1 splits the particle–particle contacts; the result is bit-identical whatever the count.
+  // Sets every particle's force and torque to the sum over its contacts, and every wall's force. threads > 1
+  // splits the particle–particle contacts; the result is bit-identical whatever the count.
   virtual void compute(Scene& scene, int threads) = 0;
   // `disc_sums`, when given, also receives each disc's share of `stress`: four values per disc (xx, xy, yx,
   // yy), the sum over that disc's own contacts, walls included (the per-disc stress of the xdmf recorder).

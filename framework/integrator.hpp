@@ -28,6 +28,10 @@ MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, in
   const Vec2* force = p.force.data();
   const double* inv_m = p.inv_mass.data();
   const uint8_t* fixed = p.fixed.data();
+  double* omega = p.omega.data();
+  double* angle = p.angle.data();
+  const double* torque = p.torque.data();
+  const double* inv_i = p.inv_inertia.data();
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_disp2, max_step2) if (threads > 1)
   for (long i = 0; i < n; ++i) {
     Vec2 v = vel[i];
@@ -44,14 +48,7 @@ MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, in
     pos[i] += step;
     max_step2 = std::max(max_step2, step.squaredNorm());
     max_disp2 = std::max(max_disp2, (pos[i] - ref[i]).squaredNorm());
-  }
-  if constexpr (Rotation) {
-    double* omega = p.omega.data();
-    double* angle = p.angle.data();
-    const double* torque = p.torque.data();
-    const double* inv_i = p.inv_inertia.data();
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-    for (long i = 0; i < n; ++i) {
+    if constexpr (Rotation) {  // in the same loop: one parallel region per step, not two
       if (!(fixed[i] & 4)) omega[i] += damped(torque[i], omega[i], alpha) * inv_i[i] * dt;
       angle[i] += omega[i] * dt;
     }

@@ -75,8 +75,6 @@ void Simulation::step(const std::vector<Controller*>& controllers) {
   stage_times_[0].seconds += std::chrono::duration<double>(t1 - t0).count();
 
   Particles& p = scene.particles;
-  std::fill(p.force.begin(), p.force.end(), Vec2::Zero());
-  if (rotation) std::fill(p.torque.begin(), p.torque.end(), 0.0);
   contacts->compute(scene, threads);
   if (auto& ev = contacts->pending_events(); !ev.empty()) {
     for (BondEvent& e : ev) {

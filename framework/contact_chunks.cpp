@@ -1,0 +1,68 @@
+#include "framework/contact_chunks.hpp"
+
+#include <algorithm>
+
+namespace rockdem {
+
+void ContactChunks::prepare(const PairList& pairs, size_t particles, int threads) {
+  if (threads_ != threads || owner_.size() != particles || pairs_ != pairs.size())
+    plan_equal_counts(pairs, particles, threads);
+  else if (passes_ >= rebalance_steps)
+    rebalance(pairs, particles);
+  ++passes_;
+}
+
+void ContactChunks::plan_equal_counts(const PairList& pairs, size_t particles, int threads) {
+  threads_ = threads;
+  pairs_ = pairs.size();
+  start_.assign(size_t(threads) + 1, 0);
+  for (int t = 0; t <= threads; ++t) start_[size_t(t)] = pairs.size() * size_t(t) / size_t(threads);
+  slots_.resize(size_t(threads));
+  events_.resize(size_t(threads));
+  assign_owners(pairs, particles);
+}
+
+// Each chunk gets an equal share of the time measured, taking the cost per contact as uniform within each old
+// chunk. A spread under 3 % is left alone (moving the bounds costs a pass over the contacts).
+void ContactChunks::rebalance(const PairList& pairs, size_t particles) {
+  const size_t threads = size_t(threads_);
+  double total = 0, slowest = 0, fastest = 1e300;
+  for (double s : seconds_) {
+    total += s;
+    slowest = std::max(slowest, s);
+    fastest = std::min(fastest, s);
+  }
+  if (total > 0 && slowest > 1.03 * fastest) {
+    std::vector<size_t> bounds(threads + 1, 0);
+    bounds[threads] = pairs.size();
+    size_t old = 0;      // the old chunk the next bound falls in
+    double before = 0;   // the time of the old chunks before it
+    for (size_t t = 1; t < threads; ++t) {
+      const double target = total * double(t) / double(threads);
+      while (old + 1 < threads && before + seconds_[old] < target) before += seconds_[old++];
+      const size_t lo = start_[old], hi = start_[old + 1];
+      const double share = seconds_[old] > 0 ? std::clamp((target - before) / seconds_[old], 0.0, 1.0) : 0.5;
+      bounds[t] = std::max(bounds[t - 1], lo + size_t(share * double(hi - lo)));
+    }
+    start_ = std::move(bounds);
+    assign_owners(pairs, particles);
+  }
+  std::fill(seconds_.begin(), seconds_.end(), 0.0);
+  passes_ = 0;
+}
+
+void ContactChunks::assign_owners(const PairList& pairs, size_t particles) {
+  seconds_.assign(size_t(threads_), 0.0);
+  passes_ = 0;
+  owner_.assign(particles, uint8_t(255));
+  for (int t = threads_ - 1; t >= 0; --t)
+    for (size_t c = start_[size_t(t)]; c < start_[size_t(t) + 1]; ++c) {
+      owner_[pairs.first[c]] = uint8_t(t);
+      owner_[pairs.second[c]] = uint8_t(t);
+    }
+  owned_.assign(size_t(threads_), {});
+  untouched_.clear();
+  for (uint32_t i = 0; i < uint32_t(particles); ++i) (owner_[i] == 255 ? untouched_ : owned_[owner_[i]]).push_back(i);
+}
+
+}  // namespace rockdem

@@ -1,0 +1,65 @@
+#pragma once
+// The split of the particle–particle contacts between threads, for the threaded pass of the contact loop
+// (ContactForces<Law>::particle_forces_parallel). The contacts are cut into one contiguous chunk per thread. A
+// particle is written directly only by the lowest chunk that touches it (its owner); a higher chunk leaves its
+// share for that particle in a slot, and the slots are added afterwards in contact order. Every particle thus
+// receives its contributions in ascending contact order, as in the serial pass: the sums are bit-identical
+// whatever the thread count and wherever the chunks are cut.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "framework/contact_model.hpp"
+#include "framework/neighbor.hpp"
+#include "framework/vec.hpp"
+
+namespace rockdem {
+
+class ContactChunks {
+ public:
+  struct Slot {
+    uint32_t particle;
+    Vec2 force;
+    double torque;
+  };
+
+  // Call before each threaded pass: plans the chunks when the contacts, the particles or the thread count
+  // changed, and moves the bounds every `rebalance_steps` passes by the time each chunk took.
+  void prepare(const PairList& pairs, size_t particles, int threads);
+  // The contacts changed (a neighbour-list rebuild, a load): plan afresh at the next pass.
+  void invalidate() { threads_ = 0; }
+
+  size_t begin(int t) const { return start_[size_t(t)]; }
+  size_t end(int t) const { return start_[size_t(t) + 1]; }
+  const uint8_t* owners() const { return owner_.data(); }
+  // The particles chunk t owns, and those no chunk touches: each thread zeroes its own particles' forces
+  // before its pass (no other thread writes them), the first thread also those of the untouched ones.
+  const std::vector<uint32_t>& owned(int t) const { return owned_[size_t(t)]; }
+  const std::vector<uint32_t>& untouched() const { return untouched_; }
+  std::vector<Slot>& slots(int t) { return slots_[size_t(t)]; }
+  std::vector<BondEvent>& events(int t) { return events_[size_t(t)]; }
+  // Each thread adds the time its chunk took, from inside the pass (one slot per thread: no race).
+  void add_seconds(int t, double s) { seconds_[size_t(t)] += s; }
+
+  // Contacts do not cost the same (a bond under load, a residual contact, a pair within the skin that does not
+  // touch), and where the costly ones lie changes as a specimen breaks: equal counts leave one thread waiting.
+  static constexpr int rebalance_steps = 64;
+
+ private:
+  void plan_equal_counts(const PairList& pairs, size_t particles, int threads);
+  void rebalance(const PairList& pairs, size_t particles);
+  void assign_owners(const PairList& pairs, size_t particles);
+
+  int threads_ = 0;
+  size_t pairs_ = 0;
+  int passes_ = 0;                 // passes since the bounds were last set
+  std::vector<size_t> start_;      // chunk t is [start_[t], start_[t + 1])
+  std::vector<uint8_t> owner_;     // per particle: the lowest chunk that touches it
+  std::vector<std::vector<uint32_t>> owned_;
+  std::vector<uint32_t> untouched_;
+  std::vector<double> seconds_;    // per chunk: time taken since the bounds were last set
+  std::vector<std::vector<Slot>> slots_;
+  std::vector<std::vector<BondEvent>> events_;
+};
+
+}  // namespace rockdem
