@@ -48,7 +48,7 @@ inline bool particle_pair_kinematics(const Particles& p, uint32_t i, uint32_t j,
 // Particle i against wall w: the wall is body j (no rotation, infinite mass), n points from particle to wall.
 inline bool wall_pair_kinematics(const Particles& p, const Wall& w, uint32_t i, double dt, Vec2& n,
                                  ContactKinematics& k) {
-  Vec2 q = closest_on_segment(w.a, w.b, p.pos[i]);
+  Vec2 q = closest_on_wall(w, p.pos[i]);
   Vec2 d = q - p.pos[i];
   double dist2 = d.squaredNorm();
   double r = p.radius[i];

@@ -22,8 +22,10 @@ Box escape_box(const Scene& scene, const EscapeRule& rule) {
   Box b;
   if (scene.walls.empty()) return b;
   b.lo = b.hi = scene.walls[0].a;
-  for (const Wall& w : scene.walls)
-    for (const Vec2& e : {w.a, w.b}) b.lo = b.lo.cwiseMin(e), b.hi = b.hi.cwiseMax(e);
+  for (const Wall& w : scene.walls) {
+    const WallBounds e = wall_bounds(w);
+    b.lo = b.lo.cwiseMin(e.lo), b.hi = b.hi.cwiseMax(e.hi);
+  }
   const Vec2 size = b.hi - b.lo;
   const double margin = rule.margin.value_or(std::max(size.x(), size.y()));
   b.lo -= Vec2(margin, margin);

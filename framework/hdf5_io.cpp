@@ -84,19 +84,21 @@ void save_state(const std::string& path, const Simulation& sim, const std::map<s
     f.write("particles/fixed", p.fixed.data(), n);
     f.group("walls");
     std::vector<std::string> names;
-    std::vector<double> ab, inward, vel, force;
+    std::vector<double> ab, inward, vel, force, arc_radius;
     for (const Wall& w : s.walls) {
       names.push_back(w.name);
       ab.insert(ab.end(), {w.a.x(), w.a.y(), w.b.x(), w.b.y()});
       inward.insert(inward.end(), {w.inward.x(), w.inward.y()});
       vel.insert(vel.end(), {w.velocity.x(), w.velocity.y()});
       force.insert(force.end(), {w.force.x(), w.force.y()});
+      arc_radius.push_back(w.arc_radius);
     }
     f.attr("walls", "names", join(names));
     f.write("walls/endpoints", ab.data(), s.walls.size(), 4);
     f.write("walls/inward_normal", inward.data(), s.walls.size(), 2);
     f.write("walls/velocity", vel.data(), s.walls.size(), 2);
     f.write("walls/force", force.data(), s.walls.size(), 2);
+    f.write("walls/arc_radius", arc_radius.data(), s.walls.size());
     if (!s.flaws.empty()) {
       // The flaws: the crack analysis of a resumed run and of a loaded specimen needs their geometry.
       std::vector<std::string> flaw_names;
@@ -204,7 +206,10 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
     auto inward = f.read<double>("walls/inward_normal");
     auto vel = f.read<double>("walls/velocity");
     auto force = f.read<double>("walls/force");
-    if (ab.size() != 4 * names.size() || inward.size() != 2 * names.size()) throw H5Error("walls are inconsistent");
+    // A file written before walls could be arcs has no radii: its walls are straight.
+    const auto arc_radius = f.exists("walls/arc_radius") ? f.read<double>("walls/arc_radius") : std::vector<double>(names.size(), 0.0);
+    if (ab.size() != 4 * names.size() || inward.size() != 2 * names.size() || arc_radius.size() != names.size())
+      throw H5Error("walls are inconsistent");
     s.walls.assign(names.size(), Wall{});
     for (size_t w = 0; w < names.size(); ++w) {
       Wall& wall = s.walls[w];
@@ -214,6 +219,7 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
       wall.inward = Vec2(inward[2 * w], inward[2 * w + 1]);
       wall.velocity = Vec2(vel[2 * w], vel[2 * w + 1]);
       wall.force = Vec2(force[2 * w], force[2 * w + 1]);
+      wall.arc_radius = arc_radius[w];
     }
     s.flaws.clear();
     if (f.exists("flaws")) {

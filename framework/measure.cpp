@@ -23,7 +23,8 @@ double trimmed_mean(std::vector<double>& v) {
 
 Bounds specimen_bounds(const Scene& s) {
   if (s.box.valid())
-    return {Vec2(s.walls[s.box.left].a.x(), s.walls[s.box.bottom].a.y()), Vec2(s.walls[s.box.right].a.x(), s.walls[s.box.top].a.y())};
+    return {Vec2(face_point(s.walls[s.box.left]).x(), face_point(s.walls[s.box.bottom]).y()),
+            Vec2(face_point(s.walls[s.box.right]).x(), face_point(s.walls[s.box.top]).y())};
   const Particles& p = s.particles;
   Bounds b{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
   for (size_t i = 0; i < p.size(); ++i) {

@@ -80,12 +80,13 @@ void NeighborList::build(const Particles& p, const std::vector<Wall>& walls, dou
     }
   }
 
-  // Walls test only the cells their segment's box (grown by the cut-off) overlaps.
+  // Walls test only the cells their box (an arc's bulge included, grown by the cut-off) overlaps.
   for (size_t w = 0; w < walls.size(); ++w) {
     const Wall& wall = walls[w];
     double reach = rmax + skin;
-    Vec2 blo = wall.a.cwiseMin(wall.b).array() - reach;
-    Vec2 bhi = wall.a.cwiseMax(wall.b).array() + reach;
+    const WallBounds box = wall_bounds(wall);
+    Vec2 blo = box.lo.array() - reach;
+    Vec2 bhi = box.hi.array() + reach;
     if (bhi.x() < lo.x() - cell || bhi.y() < lo.y() - cell || blo.x() > hi.x() + cell || blo.y() > hi.y() + cell)
       continue;
     found.clear();
@@ -95,7 +96,7 @@ void NeighborList::build(const Particles& p, const std::vector<Wall>& walls, dou
         for (uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
           uint32_t j = cell_items_[k];
           double cut = p.radius[j] + skin;
-          if ((closest_on_segment(wall.a, wall.b, p.pos[j]) - p.pos[j]).squaredNorm() < cut * cut)
+          if ((closest_on_wall(wall, p.pos[j]) - p.pos[j]).squaredNorm() < cut * cut)
             found.push_back(j);
         }
       }

@@ -40,13 +40,4 @@ class NeighborList {
   uint64_t builds_ = 0;
 };
 
-// Distance from point c to segment [a, b] and the closest point.
-inline Vec2 closest_on_segment(const Vec2& a, const Vec2& b, const Vec2& c) {
-  Vec2 ab = b - a;
-  double len2 = ab.squaredNorm();
-  double t = len2 > 0 ? (c - a).dot(ab) / len2 : 0.0;
-  t = t < 0 ? 0 : (t > 1 ? 1 : t);
-  return a + t * ab;
-}
-
 }  // namespace rockdem

@@ -9,7 +9,7 @@ namespace rockdem::analysis {
 double contact_tolerance(double gap) { return gap > 0 ? gap : 1e-12; }
 
 std::vector<DiscContact> find_contacts(const std::vector<Vec2>& pos, const std::vector<double>& radius,
-                                       const std::vector<Segment>& walls, double gap) {
+                                       const std::vector<Wall>& walls, double gap) {
   const double tol = contact_tolerance(gap);
   std::vector<DiscContact> out;
   const size_t n = pos.size();
@@ -48,9 +48,7 @@ std::vector<DiscContact> find_contacts(const std::vector<Vec2>& pos, const std::
       if (dist - radius[i] - radius[j] < tol) out.push_back({i, int64_t(j), -1, dist > 0 ? Vec2(d / dist) : Vec2(1, 0)});
     }
     for (size_t w = 0; w < walls.size(); ++w) {
-      const Vec2 ab = walls[w].b - walls[w].a;
-      const double t = std::clamp((pos[i] - walls[w].a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      const Vec2 d = Vec2(walls[w].a + t * ab) - pos[i];
+      const Vec2 d = closest_on_wall(walls[w], pos[i]) - pos[i];
       const double dist = d.norm();
       if (dist - radius[i] < tol) out.push_back({i, -1, int(w), dist > 0 ? Vec2(d / dist) : Vec2(1, 0)});
     }

@@ -1,20 +1,16 @@
 #pragma once
 // How homogeneous a packed specimen is: porosity, coordination, floaters, bonds per disc and the
 // contact-normal fabric, over the whole specimen, in horizontal layers and in a grid of regions. Pure
-// functions of discs and wall segments (no simulation), so they are tested on lattices whose answers are
+// functions of discs and walls (no simulation), so they are tested on lattices whose answers are
 // known in closed form.
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "framework/vec.hpp"
+#include "framework/walls.hpp"
 
 namespace rockdem::analysis {
-
-struct Segment {
-  Vec2 a = Vec2::Zero(), b = Vec2::Zero();
-};
 
 // One contact: particle i with particle j, or with wall `wall` (then j = -1). normal points from i to j (or
 // to the wall).
@@ -32,7 +28,7 @@ double contact_tolerance(double gap);
 
 // Every contact between the discs and with the walls, each particle pair once (i < j), in order of i then j.
 std::vector<DiscContact> find_contacts(const std::vector<Vec2>& pos, const std::vector<double>& radius,
-                                       const std::vector<Segment>& walls, double gap);
+                                       const std::vector<Wall>& walls, double gap);
 
 // Contacts of each disc, a wall contact included.
 std::vector<int> contact_counts(size_t discs, const std::vector<DiscContact>& contacts);
@@ -78,7 +74,7 @@ struct Homogeneity {
 struct HomogeneityInput {
   const std::vector<Vec2>* pos = nullptr;
   const std::vector<double>* radius = nullptr;
-  std::vector<Segment> walls;
+  std::vector<Wall> walls;
   std::vector<std::pair<uint32_t, uint32_t>> bonds;  // intact bonds (empty without a bond law)
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();           // the specimen's rectangle
   double gap = 0;

@@ -68,6 +68,9 @@ inline constexpr const char* peak_load = "peak_load";
 inline constexpr const char* diameter = "diameter";
 inline constexpr const char* central_breaks = "central_breaks";
 inline constexpr const char* split_through_centre = "split_through_centre";
+inline constexpr const char* platen_contacts_at_peak = "platen_contacts_at_peak";      // a platen's, the two's mean
+inline constexpr const char* platen_contact_arc_at_peak = "platen_contact_arc_at_peak";  // rad, the two's mean
+inline constexpr const char* platen_contact_offset_at_peak = "platen_contact_offset_at_peak";  // rad, off the axis
 
 // A suite's report.json adds these (from the whole suite).
 inline constexpr const char* suite = "suite";

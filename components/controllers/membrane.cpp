@@ -74,7 +74,7 @@ class Membrane final : public Controller {
     if (p.size() == 0) return;
     double lo = 1e300, hi = -1e300;
     for (size_t i = 0; i < p.size(); ++i) lo = std::min(lo, p.pos[i].y() - p.radius[i]), hi = std::max(hi, p.pos[i].y() + p.radius[i]);
-    if (scene.box.has_platens()) lo = scene.walls[scene.box.bottom].a.y(), hi = scene.walls[scene.box.top].a.y();
+    if (scene.box.has_platens()) lo = face_point(scene.walls[scene.box.bottom]).y(), hi = face_point(scene.walls[scene.box.top]).y();
     const size_t n = std::max<size_t>(1, size_t(std::ceil((hi - lo) / slice_)));
     const double h = (hi - lo) / double(n);
     std::vector<int64_t> left(n, -1), right(n, -1);

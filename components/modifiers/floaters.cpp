@@ -39,17 +39,14 @@ struct FloaterSpec {
   double stress = 0;  // 0: the walls stay where they are
 };
 
-std::vector<analysis::Segment> wall_segments(const Scene& scene) {
-  std::vector<analysis::Segment> w;
-  for (const Wall& wall : scene.walls) w.push_back({wall.a, wall.b});
-  return w;
-}
-
 class Floaters final : public Modifier {
  public:
   Floaters(FloaterSpec s, BuildContext ctx) : s_(s), ctx_(std::move(ctx)) {}
 
   void apply(Simulation& sim) override {
+    // A floater is fitted against a wall's line: a genesis step, run in the box before any jaw is put on.
+    for (const Wall& w : sim.scene.walls)
+      if (w.arc_radius != 0) throw ConfigError("floaters: wall '" + w.name + "' is an arc; eliminate floaters before putting jaws on");
     Particles& p = sim.scene.particles;
     const std::vector<double> original = p.radius;
     const size_t before = count(sim);
@@ -106,7 +103,7 @@ class Floaters final : public Modifier {
  private:
   size_t count(const Simulation& sim) const {
     const Particles& p = sim.scene.particles;
-    auto contacts = analysis::find_contacts(p.pos, p.radius, wall_segments(sim.scene), s_.gap);
+    auto contacts = analysis::find_contacts(p.pos, p.radius, sim.scene.walls, s_.gap);
     auto counts = analysis::contact_counts(p.size(), contacts);
     return size_t(std::count_if(counts.begin(), counts.end(), [&](int c) { return c < s_.min_contacts; }));
   }
@@ -154,8 +151,7 @@ class Floaters final : public Modifier {
   // no floater could change.
   bool enlarge(Simulation& sim, const std::vector<double>& original) {
     Particles& p = sim.scene.particles;
-    const auto walls = wall_segments(sim.scene);
-    const auto contacts = analysis::find_contacts(p.pos, p.radius, walls, s_.gap);
+    const auto contacts = analysis::find_contacts(p.pos, p.radius, sim.scene.walls, s_.gap);
     const auto counts = analysis::contact_counts(p.size(), contacts);
     // The target gap: inside the criterion by half its tolerance; for the touching criterion, the assembly's
     // mean overlap, so that a placed floater carries a typical contact force rather than a shock.

@@ -10,6 +10,7 @@ void register_carve(Catalog& c);
 void register_floaters(Catalog& c);
 void register_voronoi_grains(Catalog& c);
 void register_flaw(Catalog& c);
+void register_jaws(Catalog& c);
 
 void register_modifiers(Catalog& c) {
   register_bond_installer(c);
@@ -19,6 +20,7 @@ void register_modifiers(Catalog& c) {
   register_floaters(c);
   register_voronoi_grains(c);
   register_flaw(c);
+  register_jaws(c);
 }
 
 }  // namespace rockdem

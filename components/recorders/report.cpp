@@ -15,6 +15,7 @@
 #include "components/analysis/report_keys.hpp"
 #include "components/recorders/admissibility_section.hpp"
 #include "components/recorders/crack_section.hpp"
+#include "components/recorders/platen_contact.hpp"
 #include "components/recorders/report_picture.hpp"
 #include "framework/csv.hpp"
 #include "framework/file_io.hpp"
@@ -104,7 +105,8 @@ class Report final : public Recorder {
              << " interior_discs=" << interior_count_;
         csv_.open(dir_ + "/curve.csv", {meta.str() + "\naxial_strain", "lateral_strain", "stress", "bond_breaks", "platen_ratio",
                                         "platen_force", "time", "kinetic_to_strain_energy",
-                                        "interior_axial_strain", "interior_lateral_strain"});
+                                        "interior_axial_strain", "interior_lateral_strain", "platen_contacts", "platen_contact_arc",
+                                        "platen_contact_offset"});
       }
     }
     // Tension is analysed as a compression curve of the opposite sign: E, ν and the peak come out alike.
@@ -118,6 +120,8 @@ class Report final : public Recorder {
       load = 0.5 * (std::abs(s.walls[s.box.top].force.dot(s.walls[s.box.top].inward)) +
                     std::abs(s.walls[s.box.bottom].force.dot(s.walls[s.box.bottom].inward)));
     platen_force_.push_back(load);
+    const PlatenContact pc = test_ == Test::brazilian ? platen_contact(s, Vec2(centre_x_, centre_y_)) : PlatenContact{};
+    platen_contacts_.push_back(pc.contacts), platen_arc_.push_back(pc.arc), platen_offset_.push_back(pc.offset);
     curve_.axial_stress.push_back(test_ == Test::tension     ? m.load
                                   : test_ == Test::brazilian ? analysis::brazilian_strength(load, diameter_, thickness_)
                                                              : m.axial_stress);
@@ -130,7 +134,8 @@ class Report final : public Recorder {
       csv_.row() << curve_.axial_strain.back() << "," << curve_.lateral_strain.back() << "," << curve_.axial_stress.back() << ","
                  << curve_.cracks.back() << "," << platen_ratio_.back() << "," << platen_force_.back() << "," << time_.back() << ","
                  << energy_ratio_.back() << "," << curve_.interior_axial_strain.back() << ","
-                 << curve_.interior_lateral_strain.back() << "\n";
+                 << curve_.interior_lateral_strain.back() << "," << platen_contacts_.back() << "," << platen_arc_.back() << ","
+                 << platen_offset_.back() << "\n";
     }
   }
 
@@ -305,10 +310,15 @@ class Report final : public Recorder {
     json[key::peak_strain] = curve_.axial_strain[ip];
     json[key::central_breaks] = central;
     json[key::split_through_centre] = split;
+    json[key::platen_contacts_at_peak] = platen_contacts_[ip];
+    json[key::platen_contact_arc_at_peak] = platen_arc_[ip];
+    json[key::platen_contact_offset_at_peak] = platen_offset_[ip];
 
     md << "| Brazilian tensile strength σ_t = 2P/(πDt) | " << st / 1e6 << " MPa |\n| peak load P | " << p / 1e3
        << " kN |\n| disc diameter D | " << diameter_ * 1e3 << " mm |\n| thickness t | " << thickness_
-       << " m |\n| bonds broken within D/4 of the centre | " << central << " |\n\n"
+       << " m |\n| bonds broken within D/4 of the centre | " << central << " |\n| contacts on a platen at the peak (mean of two) | "
+       << platen_contacts_[ip] << " |\n| the arc of the disc they load, at the peak | " << platen_arc_[ip] * 180 / M_PI
+       << "° |\n| their mean direction off the loading axis, at the peak | " << platen_offset_[ip] * 180 / M_PI << "° |\n\n"
        << (split ? "" : "**Not a valid Brazilian test: no bond broke near the centre; the disc failed under a platen.**\n\n")
        << "![Brazilian stress 2P/(πDt) and bond breaks](report.svg)\n";
     write_picture(nullptr, "2P/(πDt) [MPa]");
@@ -370,14 +380,15 @@ class Report final : public Recorder {
     std::getline(lines, line);  // column names
     while (std::getline(lines, line)) {
       std::istringstream row(line);
-      double v[10];
+      double v[13];
       size_t n = 0;
-      for (std::string cell; n < 10 && std::getline(row, cell, ',');) v[n++] = std::strtod(cell.c_str(), nullptr);  // "nan" too
-      if (n < 10) break;
+      for (std::string cell; n < 13 && std::getline(row, cell, ',');) v[n++] = std::strtod(cell.c_str(), nullptr);  // "nan" too
+      if (n < 13) break;
       curve_.axial_strain.push_back(v[0]), curve_.lateral_strain.push_back(v[1]), curve_.axial_stress.push_back(v[2]);
       curve_.cracks.push_back(v[3]), platen_ratio_.push_back(v[4]), platen_force_.push_back(v[5]);
       time_.push_back(v[6]), energy_ratio_.push_back(v[7]);
       curve_.interior_axial_strain.push_back(v[8]), curve_.interior_lateral_strain.push_back(v[9]);
+      platen_contacts_.push_back(v[10]), platen_arc_.push_back(v[11]), platen_offset_.push_back(v[12]);
     }
     started_ = !curve_.axial_stress.empty();
   }
@@ -396,7 +407,7 @@ class Report final : public Recorder {
   double confining_ = 0, diameter_ = 0, thickness_ = 1, centre_x_ = 0, centre_y_ = 0;
   size_t first_event_ = 0, particles_ = 0, bonds_at_start_ = 0, interior_count_ = 0;
   analysis::Curve curve_;
-  std::vector<double> platen_ratio_, platen_force_, time_, energy_ratio_;
+  std::vector<double> platen_ratio_, platen_force_, time_, energy_ratio_, platen_contacts_, platen_arc_, platen_offset_;
   double mean_diameter_ = 0, grain_density_ = 0;
   bool started_ = false;
   CsvWriter csv_;

@@ -54,7 +54,7 @@ class SpecimenReport final : public Recorder {
     analysis::HomogeneityInput in;
     in.pos = &p.pos;
     in.radius = &p.radius;
-    for (const Wall& w : scene.walls) in.walls.push_back({w.a, w.b});
+    in.walls = scene.walls;
     in.gap = s_.gap;
     in.min_contacts = s_.min_contacts;
     in.layers = s_.layers;

@@ -1,7 +1,7 @@
 // `xdmf`: the run as a time series for ParaView. Every N steps one HDF5 file, FOLDER/step_<step>.h5, holds
 // the discs (centre, radius, velocity, rotation, stress, share of their bonds broken), the bonds (pairs of
-// discs with their state and break mode) and the walls (segments); three XDMF indexes, FOLDER/discs.xdmf,
-// bonds.xdmf and walls.xdmf, make a Temporal collection of Uniform grids of them.
+// discs with their state and break mode) and the walls (segments; an arc as a polyline of short ones); three
+// XDMF indexes, FOLDER/discs.xdmf, bonds.xdmf and walls.xdmf, make a Temporal collection of Uniform grids of them.
 //
 // Three indexes, not one with a Spatial collection per step: meshio's TimeSeriesReader reads one Uniform grid
 // per step (it refuses nested collections), and ParaView's Glyph filter would glyph every point of the bonds'
@@ -34,8 +34,10 @@ constexpr uint32_t bond_intact = 1, bond_broken = 2;
 struct Frame {
   uint64_t step = 0;
   double time = 0;
-  size_t discs = 0, bonds = 0, walls = 0;
+  size_t discs = 0, bonds = 0, walls = 0;  // walls: the walls' segments (an arc is arc_segments of them)
 };
+
+constexpr int arc_segments = 32;
 
 std::string frame_file(uint64_t step) {
   char name[40];
@@ -88,7 +90,7 @@ std::string grid(const std::string& kind, const Frame& f) {
     o << "      <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << f.walls << "\" NodesPerElement=\"2\">"
       << data_item(file, "walls/lines", f.walls, 2, true) << "</Topology>\n"
       << "      <Geometry GeometryType=\"XY\">" << data_item(file, "walls/points", 2 * f.walls, 2, false) << "</Geometry>\n";
-    attributes = {{"velocity", 2, false}, {"force", 2, false}};
+    attributes = {{"velocity", 2, false}, {"force", 2, false}, {"wall", 0, true}};
   }
   const size_t rows = kind == "discs" ? f.discs : kind == "bonds" ? f.bonds : f.walls;
   for (const AttributeSpec& a : attributes)
@@ -133,7 +135,7 @@ class Xdmf final : public Recorder {
 
   void record(const Simulation& sim, const std::string& phase, const Measures&) override {
     if (dir_.empty()) return;
-    Frame f{sim.scene.step, sim.scene.time, sim.scene.particles.size(), 0, sim.scene.walls.size()};
+    Frame f{sim.scene.step, sim.scene.time, sim.scene.particles.size(), 0, 0};
     write_frame(sim, phase, f);
     // The last state of a phase and the first of the next share a step: the later one (after the next
     // phase's modifiers) replaces it, so that no two grids of the series have the same time.
@@ -206,14 +208,21 @@ class Xdmf final : public Recorder {
       if (bonds_of[i] > 0) broken_fraction[i] = broken_of[i] / double(bonds_of[i]);
     std::vector<uint32_t> vertices(n);
     for (size_t i = 0; i < n; ++i) vertices[i] = uint32_t(i);
+    // Each segment a cell of two points of its own, with its wall's velocity and force and the wall's index.
     std::vector<double> points, wall_velocity, wall_force;
-    std::vector<uint32_t> lines;
-    for (const Wall& w : s.walls) {
-      lines.insert(lines.end(), {uint32_t(points.size() / 2), uint32_t(points.size() / 2 + 1)});
-      points.insert(points.end(), {w.a.x(), w.a.y(), w.b.x(), w.b.y()});
-      wall_velocity.insert(wall_velocity.end(), {w.velocity.x(), w.velocity.y()});
-      wall_force.insert(wall_force.end(), {w.force.x(), w.force.y()});
+    std::vector<uint32_t> lines, wall_of;
+    for (uint32_t k = 0; k < s.walls.size(); ++k) {
+      const Wall& w = s.walls[k];
+      const std::vector<Vec2> line = wall_polyline(w, arc_segments);
+      for (size_t q = 0; q + 1 < line.size(); ++q) {
+        lines.insert(lines.end(), {uint32_t(points.size() / 2), uint32_t(points.size() / 2 + 1)});
+        points.insert(points.end(), {line[q].x(), line[q].y(), line[q + 1].x(), line[q + 1].y()});
+        wall_velocity.insert(wall_velocity.end(), {w.velocity.x(), w.velocity.y()});
+        wall_force.insert(wall_force.end(), {w.force.x(), w.force.y()});
+        wall_of.push_back(k);
+      }
     }
+    f.walls = wall_of.size();
     std::string wall_names;
     for (const Wall& w : s.walls) wall_names += (wall_names.empty() ? "" : "\n") + w.name;
 
@@ -248,6 +257,7 @@ class Xdmf final : public Recorder {
       h.write("walls/lines", lines.data(), f.walls, 2);
       h.write("walls/velocity", wall_velocity.data(), f.walls, 2);
       h.write("walls/force", wall_force.data(), f.walls, 2);
+      h.write("walls/wall", wall_of.data(), f.walls);
     });
   }
 

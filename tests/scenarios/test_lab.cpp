@@ -7,6 +7,7 @@
 #include <regex>
 #include <numbers>
 
+#include "framework/hdf5_file.hpp"
 #include "support.hpp"
 
 using namespace rockdem;
@@ -91,6 +92,58 @@ TEST_CASE("brazilian: the report's strength is 2P/(πDt) of the recorded peak lo
   // jiang_bond's disc splits along the loaded diameter, as a valid lab test does.
   CHECK(b["split_through_centre"].as<bool>());
   CHECK(b["central_breaks"].as<int>() > 0);
+}
+
+TEST_CASE("jaws: the ISRM's curved jaws load the disc through their arc, 2P/(πDt) as with platens, deterministic", "[e2e][lab]") {
+  const YAML::Node flat = run_test("brazilian.yaml", "jaws_flat");
+  const YAML::Node jaws = run_test("brazilian_jaws.yaml", "jaws");
+  const double p = jaws["peak_load"].as<double>(), d = jaws["diameter"].as<double>();
+  CHECK(p > 0);
+  CHECK(jaws["tensile_strength"].as<double>() == Approx(2 * p / (std::numbers::pi * d * 1.0)).epsilon(1e-9));
+  CHECK(jaws["specimen_hash"].as<std::string>() == flat["specimen_hash"].as<std::string>());
+  // What bears the load at the peak. A jaw does not spread it over more discs than a flat platen here: the
+  // carved disc's rim is rough on the scale of a disc, far beyond the jaw's closeness to the circle, and both
+  // bear on the one or two discs that stick out (scenarios/ldb/measured/brazilian_jaws.md). The jaw's must lie
+  // on its arc, well inside its ends (46° from the axis).
+  const auto degrees = [](const YAML::Node& r, const char* key) { return r[key].as<double>() * 180 / std::numbers::pi; };
+  const double on_jaw = jaws["platen_contacts_at_peak"].as<double>(), on_platen = flat["platen_contacts_at_peak"].as<double>();
+  const double arc = degrees(jaws, "platen_contact_arc_at_peak"), offset = degrees(jaws, "platen_contact_offset_at_peak");
+  INFO("contacts at the peak: jaw " << on_jaw << ", flat platen " << on_platen << "; the jaw's arc " << arc << "°, " << offset
+                                    << "° off the axis; the platen's " << degrees(flat, "platen_contact_offset_at_peak") << "° off");
+  CHECK(on_jaw >= 1);
+  CHECK(on_platen >= 1);
+  CHECK(offset + 0.5 * arc < 40);
+  // The jaws are arcs of 1.5 × the disc's radius in the saved state (the radius that reaches the farthest rim
+  // from the centre of the discs' extent, which strains of 1e-3 barely change); seat and load moved them as walls.
+  const Scene s = test::load_saved_scene(run_dir("jaws") + "/run.h5");
+  Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (size_t i = 0; i < s.particles.size(); ++i)
+    lo = lo.cwiseMin(Vec2(s.particles.pos[i].array() - s.particles.radius[i])), hi = hi.cwiseMax(Vec2(s.particles.pos[i].array() + s.particles.radius[i]));
+  double radius = 0;
+  for (size_t i = 0; i < s.particles.size(); ++i) radius = std::max(radius, (s.particles.pos[i] - 0.5 * (lo + hi)).norm() + s.particles.radius[i]);
+  const Wall& top = s.walls[s.wall_index("top")];
+  CHECK(top.arc_radius == Approx(1.5 * radius).epsilon(0.01));
+  CHECK(s.walls[s.wall_index("bottom")].arc_radius == top.arc_radius);
+  CHECK(jaws["peak_strain"].as<double>() > 0);
+  // The same run again, on two threads and with xdmf frames: the same curve, bit for bit, and each jaw drawn as
+  // 32 segments on its arc.
+  const std::string frames = " --set 'recorders=[{kind: series, every: 200}, {kind: report, phase: load, test: brazilian, every: 20},"
+                             " {kind: xdmf, every: 100000}]'";
+  const YAML::Node again = run_test("brazilian_jaws.yaml", "jaws_again", " --threads 2" + frames);
+  CHECK(again["peak_load"].as<double>() == p);
+  CHECK(test::read_text(run_dir("jaws_again") + "/curve.csv") == test::read_text(run_dir("jaws") + "/curve.csv"));
+  std::string last;
+  for (const auto& e : std::filesystem::directory_iterator(run_dir("jaws_again") + "/xdmf"))
+    if (e.path().extension() == ".h5") last = std::max(last, e.path().string());
+  REQUIRE(!last.empty());
+  H5File h(last, false);
+  const std::vector<double> points = h.read<double>("walls/points");
+  const std::vector<uint32_t> wall = h.read<uint32_t>("walls/wall");
+  REQUIRE(wall.size() == 64);
+  REQUIRE(points.size() == 4 * wall.size());
+  const Wall& jaw = s.walls[wall[0]];
+  const Vec2 centre = arc_circle(jaw).centre;
+  for (size_t k = 0; k < 32; ++k) CHECK((Vec2(points[2 * k], points[2 * k + 1]) - centre).norm() == Approx(jaw.arc_radius));
 }
 
 TEST_CASE("specimen cache: a specimen scenario is built once, reused, and gives every law the same start", "[e2e][lab]") {

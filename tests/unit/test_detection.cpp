@@ -27,6 +27,7 @@ TEST_CASE("detection: candidates include every touching pair, as brute force fin
   for (auto& v : p.vel) v = Vec2(rng.uniform(-1, 1), rng.uniform(-1, 1)) * 0.2;
   sim.scene.walls = make_box(0, box, 0, box, 0.1);
   sim.scene.walls[3].velocity = Vec2(0, -0.05);  // a moving platen: wall displacement triggers rebuilds too
+  sim.scene.walls[3].arc_radius = 0.8;           // and a jaw: its hollow reaches 0.27 above its chord
   sim.scene.local_damping = 0;
   sim.prepare();
   sim.begin_phase();
@@ -56,7 +57,7 @@ TEST_CASE("detection: candidates include every touching pair, as brute force fin
     for (uint32_t w = 0; w < sim.scene.walls.size(); ++w)
       for (uint32_t i = 0; i < p.size(); ++i) {
         const Wall& wall = sim.scene.walls[w];
-        if ((closest_on_segment(wall.a, wall.b, p.pos[i]) - p.pos[i]).norm() < p.radius[i]) {
+        if ((closest_on_wall(wall, p.pos[i]) - p.pos[i]).norm() < p.radius[i]) {
           ++wall_touching;
           REQUIRE(wcand.count({w, i}) == 1);
         }

@@ -92,7 +92,8 @@ TEST_CASE("contacts: the gap criterion is the bond installer's, walls count, flo
   // A row of three touching discs on a floor, one disc 0.5 r above the middle one (a gap), one far away.
   std::vector<Vec2> pos = {Vec2(r, r), Vec2(3 * r, r), Vec2(5 * r, r), Vec2(3 * r, 3.5 * r), Vec2(20 * r, 10 * r)};
   std::vector<double> rad(5, r);
-  const std::vector<Segment> floor = {{Vec2(0, 0), Vec2(30 * r, 0)}};
+  std::vector<Wall> floor(1);
+  floor[0].a = Vec2(0, 0), floor[0].b = Vec2(30 * r, 0), floor[0].inward = Vec2(0, 1);
   auto counts = contact_counts(5, find_contacts(pos, rad, floor, 0));
   CHECK(counts == std::vector<int>{2, 3, 2, 0, 0});
   // With the gap tolerance of the bond installer above 0.5 r, the disc above is in contact.
