@@ -25,7 +25,8 @@ if(ROCKDEM_FUZZ)
 endif()
 
 # No fused multiply-add contraction: the serial and the threaded contact loops must round identically.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+# Aggregates initialised in part, the rest from their default member initialisers (svg::Chart), are meant.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
 if(ROCKDEM_NATIVE)
   add_compile_options(-march=native)
 endif()

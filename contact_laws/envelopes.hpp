@@ -41,8 +41,8 @@ struct Envelope {
   // y = 1 − χ (the first terms of a series of positive terms), less a relative margin far wider than the
   // rounding of the logarithm (0 very near crushing, where that rounding is no longer small against y). A bonded
   // contact whose shear force is below it cannot break in shear, so the law skips the logarithm for it (most
-  // bonds, most steps) with the same result. The other shapes are cheap or have no simple bound: theirs is the
-  // strength itself.
+  // bonds, most steps) with the same result. For the other shapes the bound is the strength itself (cheap, or
+  // no simple bound: teardrop's power).
   double shear_lower_bound(double fn, double rt, double rc, double rs) const {
     if (kind != EnvelopeKind::log) return shear(fn, rt, rc, rs);
     if (fn <= -rt || fn >= rc) return 0;

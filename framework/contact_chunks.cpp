@@ -12,6 +12,34 @@ void ContactChunks::prepare(const PairList& pairs, size_t particles, int threads
   ++passes_;
 }
 
+namespace {
+uint64_t key(const PairList& l, size_t k) { return (uint64_t(l.first[k]) << 32) | l.second[k]; }
+}  // namespace
+
+std::vector<uint64_t> ContactChunks::cut_keys(const PairList& pairs) const {
+  std::vector<uint64_t> keys;
+  if (threads_ == 0 || pairs_ != pairs.size()) return keys;
+  for (int t = 1; t < threads_; ++t) keys.push_back(begin(t) < pairs.size() ? key(pairs, begin(t)) : ~uint64_t(0));
+  return keys;
+}
+
+void ContactChunks::follow(const std::vector<uint64_t>& keys, const PairList& pairs) {
+  if (keys.empty() || size_t(threads_) != keys.size() + 1) return invalidate();
+  start_.front() = 0;
+  start_.back() = pairs.size();
+  for (size_t t = 1; t < size_t(threads_); ++t) {
+    size_t lo = start_[t - 1], hi = pairs.size();  // the first pair at or after the key: the lists are sorted
+    while (lo < hi) {
+      const size_t mid = lo + (hi - lo) / 2;
+      if (key(pairs, mid) < keys[t - 1]) lo = mid + 1;
+      else hi = mid;
+    }
+    start_[t] = lo;
+  }
+  pairs_ = pairs.size();
+  assign_owners(pairs, owner_.size());
+}
+
 void ContactChunks::plan_equal_counts(const PairList& pairs, size_t particles, int threads) {
   threads_ = threads;
   pairs_ = pairs.size();

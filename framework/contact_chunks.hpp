@@ -26,8 +26,13 @@ class ContactChunks {
   // Call before each threaded pass: plans the chunks when the contacts, the particles or the thread count
   // changed, and moves the bounds every `rebalance_steps` passes by the time each chunk took.
   void prepare(const PairList& pairs, size_t particles, int threads);
-  // The contacts changed (a neighbour-list rebuild, a load): plan afresh at the next pass.
+  // The contacts changed wholesale (a load): plan afresh at the next pass.
   void invalidate() { threads_ = 0; }
+  // A neighbour-list rebuild: the pair keys where the chunks are cut now, and then the same cuts in the new
+  // list, so that the balance measured before the rebuild carries over (rebuilds can come more often than
+  // every rebalance_steps steps).
+  std::vector<uint64_t> cut_keys(const PairList& pairs) const;
+  void follow(const std::vector<uint64_t>& keys, const PairList& pairs);
 
   size_t begin(int t) const { return start_[size_t(t)]; }
   size_t end(int t) const { return start_[size_t(t) + 1]; }

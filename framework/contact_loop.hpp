@@ -56,10 +56,11 @@ class ContactForces final : public ContactModel, public ContactProbe {
   }
 
   void sync(const NeighborList& nl) override {
+    const std::vector<uint64_t> cuts = chunks_.cut_keys(pairs_);
     merge(pairs_, state_, nl.particle_pairs());
+    chunks_.follow(cuts, pairs_);
     merge(wall_pairs_, wall_state_, nl.wall_pairs());
     pair_sets_version_ = ~uint64_t(0);
-    chunks_.invalidate();
   }
 
   void compute(Scene& scene, int threads) override {

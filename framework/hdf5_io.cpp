@@ -1,10 +1,12 @@
 #include "framework/hdf5_io.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
@@ -220,6 +222,11 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
       wall.velocity = Vec2(vel[2 * w], vel[2 * w + 1]);
       wall.force = Vec2(force[2 * w], force[2 * w + 1]);
       wall.arc_radius = arc_radius[w];
+      // An arc must pass through its end points: a radius under half the chord (or not a number) has no circle.
+      const double r = wall.arc_radius, half_chord = 0.5 * (wall.b - wall.a).norm();
+      if (r != 0 && !(std::isfinite(r) && r >= half_chord * (1 - 1e-12)))
+        throw H5Error("walls/arc_radius: wall '" + wall.name + "' has radius " + std::to_string(r) +
+                      ", not 0 (straight) nor at least half its chord (" + std::to_string(half_chord) + ")");
     }
     s.flaws.clear();
     if (f.exists("flaws")) {

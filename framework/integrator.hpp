@@ -12,6 +12,7 @@ namespace rockdem {
 struct MotionStats {
   double max_disp2 = 0;  // largest squared displacement since the neighbour list was built
   double max_step2 = 0;  // largest squared displacement in this step (instability check)
+  long not_finite = 0;   // particles whose step is not a number or infinite (std::max would drop a NaN)
 };
 
 // Branch-free: velocity signs are random in a vibrating assembly, so a branch here mispredicts half the time.
@@ -22,6 +23,7 @@ inline double damped(double f, double v, double alpha) {
 template <bool Rotation>
 MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, int threads) {
   double max_disp2 = 0, max_step2 = 0;  // max is exact in any order: thread count does not matter
+  long not_finite = 0;
   const long n = long(p.size());
   Vec2* pos = p.pos.data();
   Vec2* vel = p.vel.data();
@@ -32,7 +34,7 @@ MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, in
   double* angle = p.angle.data();
   const double* torque = p.torque.data();
   const double* inv_i = p.inv_inertia.data();
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_disp2, max_step2) if (threads > 1)
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_disp2, max_step2) reduction(+ : not_finite) if (threads > 1)
   for (long i = 0; i < n; ++i) {
     Vec2 v = vel[i];
     const Vec2 f = force[i];
@@ -46,14 +48,16 @@ MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, in
     vel[i] = v;
     const Vec2 step = v * dt;
     pos[i] += step;
-    max_step2 = std::max(max_step2, step.squaredNorm());
+    const double step2 = step.squaredNorm();
+    max_step2 = std::max(max_step2, step2);
+    not_finite += !std::isfinite(step2);
     max_disp2 = std::max(max_disp2, (pos[i] - ref[i]).squaredNorm());
     if constexpr (Rotation) {  // in the same loop: one parallel region per step, not two
       if (!(fixed[i] & 4)) omega[i] += damped(torque[i], omega[i], alpha) * inv_i[i] * dt;
       angle[i] += omega[i] * dt;
     }
   }
-  return {max_disp2, max_step2};
+  return {max_disp2, max_step2, not_finite};
 }
 
 }  // namespace rockdem

@@ -105,8 +105,16 @@ void Simulation::step(const std::vector<Controller*>& controllers) {
   stage_times_[3].seconds += seconds_since(t3);
 
   // A stable explicit step moves no particle by more than a small fraction of its radius; long before the
-  // state overflows to NaN, an unstable one does. The comparison is written so that NaN also fails it.
+  // state overflows to NaN, an unstable one does. A particle whose step is already not a number (a NaN force
+  // from outside the contact loop, say) is counted apart: the maximum would pass over it.
   const double limit = 0.25 * min_radius_;
+  if (ms.not_finite > 0) {
+    std::ostringstream os;
+    os << "not a number at step " << scene.step << " (t = " << scene.time << " s): " << ms.not_finite
+       << " particle(s) moved by a NaN or infinite distance in one step; a force, a velocity or an imposed load is "
+          "not finite";
+    throw SimulationError(os.str());
+  }
   if (!(ms.max_step2 < limit * limit)) {
     std::ostringstream os;
     os << "unstable at step " << scene.step << " (t = " << scene.time << " s): a particle moved "

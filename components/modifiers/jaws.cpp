@@ -20,13 +20,13 @@ namespace {
 
 class Jaws final : public Modifier {
  public:
-  Jaws(std::vector<std::string> walls, double radius_ratio, double chord_ratio)
-      : names_(std::move(walls)), radius_ratio_(radius_ratio), chord_ratio_(chord_ratio) {}
+  Jaws(std::vector<std::string> walls, double radius_ratio, double chord_ratio, ConfigNode block)
+      : names_(std::move(walls)), radius_ratio_(radius_ratio), chord_ratio_(chord_ratio), block_(std::move(block)) {}
 
   void apply(Simulation& sim) override {
     Scene& scene = sim.scene;
     const Particles& p = scene.particles;
-    if (p.size() == 0) throw ConfigError("jaws: the specimen has no particles");
+    if (p.size() == 0) block_.fail("jaws: the specimen has no particles");
     // The specimen: the centre of its extent (as carve's), the radius that reaches the farthest rim from it, so
     // that the jaw's circle holds every disc.
     const auto [lo, hi] = specimen_bounds(scene);
@@ -36,9 +36,9 @@ class Jaws final : public Modifier {
     const double jaw = radius_ratio_ * radius, half_chord = chord_ratio_ * radius;
     for (const std::string& name : names_) {
       const int index = scene.wall_index(name);
-      if (index < 0) throw ConfigError("jaws: no wall named '" + name + "' in the specimen");
+      if (index < 0) block_.child("walls").fail("jaws: no wall named '" + name + "' in the specimen");
       Wall& w = scene.walls[index];
-      if (w.inward.norm() == 0) throw ConfigError("jaws: wall '" + name + "' has no inward direction");
+      if (w.inward.norm() == 0) block_.child("walls").fail("jaws: wall '" + name + "' has no inward direction");
       const Vec2 in = w.inward.normalized(), out = -in, across = perp(out);
       // The jaw's middle (its apex) goes where the jaw, coming in along the axis, first meets a disc: disc i
       // touches the jaw's circle from inside when the apex is at y − √((R − r)² − x²) + R (x, y: the disc's
@@ -59,7 +59,7 @@ class Jaws final : public Modifier {
       w.arc_radius = jaw;
       w.force.setZero();
       w.contacts = 0;
-      check_clear(p, w);
+      check_clear(p, w, block_);
     }
     // Wall contacts are indexed by wall and carry their shear history against the old face: they start afresh.
     sim.contacts->load(ContactStateBlock{}, true);
@@ -75,15 +75,16 @@ class Jaws final : public Modifier {
 
  private:
   // A jaw placed on a specimen that is far from a disc could reach past its first contact with an end.
-  static void check_clear(const Particles& p, const Wall& w) {
+  static void check_clear(const Particles& p, const Wall& w, const ConfigNode& block) {
     for (size_t i = 0; i < p.size(); ++i)
       if ((closest_on_wall(w, p.pos[i]) - p.pos[i]).norm() < p.radius[i] * (1 - 1e-9))
-        throw ConfigError("jaws: wall '" + w.name + "' as a jaw would overlap particle " + std::to_string(i) +
+        block.fail("jaws: wall '" + w.name + "' as a jaw would overlap particle " + std::to_string(i) +
                           ": the specimen is not a disc its jaws can touch at the pole (carve it first)");
   }
 
   std::vector<std::string> names_;
   double radius_ratio_, chord_ratio_;
+  ConfigNode block_;  // where a refusal points: the jaws' block of the scenario
 };
 
 }  // namespace
@@ -104,7 +105,7 @@ void register_jaws(Catalog& c) {
                        p.node("chord_ratio").fail(os.str());
                      }
                      if (p.list("walls").empty()) p.node("walls").fail("name at least one wall");
-                     return std::make_unique<Jaws>(p.list("walls"), p.num("radius_ratio"), p.num("chord_ratio"));
+                     return std::make_unique<Jaws>(p.list("walls"), p.num("radius_ratio"), p.num("chord_ratio"), p.block());
                    }});
 }
 

@@ -10,20 +10,23 @@
 
 namespace rockdem {
 
+// Means over the platens that touch the disc (both, unless it has come off one), counted from the positions.
 struct PlatenContact {
-  double contacts = 0;  // the two platens' mean
-  double arc = 0;       // the two platens' mean [rad]
-  double offset = 0;    // the two platens' mean [rad]
+  double contacts = 0;
+  double arc = 0;     // [rad]
+  double offset = 0;  // [rad]
 };
 
 inline PlatenContact platen_contact(const Scene& s, const Vec2& centre) {
   PlatenContact out;
   if (!s.box.has_platens()) return out;
+  int touching = 0;
   const Particles& p = s.particles;
   for (int w : {s.box.top, s.box.bottom}) {
     const Wall& wall = s.walls[w];
     double lo = 1e300, hi = -1e300;
     Vec2 sum = Vec2::Zero();
+    int count = 0;
     for (size_t i = 0; i < p.size(); ++i) {
       const Vec2 q = closest_on_wall(wall, p.pos[i]);
       if ((q - p.pos[i]).squaredNorm() >= p.radius[i] * p.radius[i]) continue;
@@ -31,12 +34,15 @@ inline PlatenContact platen_contact(const Scene& s, const Vec2& centre) {
       const double angle = std::atan2(d.dot(perp(wall.inward)), -d.dot(wall.inward));
       lo = std::min(lo, angle), hi = std::max(hi, angle);
       sum += d.normalized();
+      ++count;
     }
-    out.contacts += 0.5 * wall.contacts;
-    if (hi < lo) continue;  // nothing touches it
-    out.arc += 0.5 * (hi - lo);
-    out.offset += 0.5 * std::acos(std::clamp(-sum.normalized().dot(wall.inward), -1.0, 1.0));
+    if (count == 0) continue;
+    ++touching;
+    out.contacts += count;
+    out.arc += hi - lo;
+    out.offset += std::acos(std::clamp(-sum.normalized().dot(wall.inward), -1.0, 1.0));
   }
+  if (touching > 0) out.contacts /= touching, out.arc /= touching, out.offset /= touching;
   return out;
 }
 

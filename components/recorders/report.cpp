@@ -316,7 +316,7 @@ class Report final : public Recorder {
 
     md << "| Brazilian tensile strength σ_t = 2P/(πDt) | " << st / 1e6 << " MPa |\n| peak load P | " << p / 1e3
        << " kN |\n| disc diameter D | " << diameter_ * 1e3 << " mm |\n| thickness t | " << thickness_
-       << " m |\n| bonds broken within D/4 of the centre | " << central << " |\n| contacts on a platen at the peak (mean of two) | "
+       << " m |\n| bonds broken within D/4 of the centre | " << central << " |\n| contacts on a platen at the peak (mean over the platens it touches) | "
        << platen_contacts_[ip] << " |\n| the arc of the disc they load, at the peak | " << platen_arc_[ip] * 180 / M_PI
        << "° |\n| their mean direction off the loading axis, at the peak | " << platen_offset_[ip] * 180 / M_PI << "° |\n\n"
        << (split ? "" : "**Not a valid Brazilian test: no bond broke near the centre; the disc failed under a platen.**\n\n")
@@ -383,7 +383,9 @@ class Report final : public Recorder {
       double v[13];
       size_t n = 0;
       for (std::string cell; n < 13 && std::getline(row, cell, ',');) v[n++] = std::strtod(cell.c_str(), nullptr);  // "nan" too
-      if (n < 13) break;
+      if (n < 13)
+        throw ConfigError(path + ": a row has " + std::to_string(n) +
+                          " columns, not 13 (a run begun by an older rockdem: start it afresh)");
       curve_.axial_strain.push_back(v[0]), curve_.lateral_strain.push_back(v[1]), curve_.axial_stress.push_back(v[2]);
       curve_.cracks.push_back(v[3]), platen_ratio_.push_back(v[4]), platen_force_.push_back(v[5]);
       time_.push_back(v[6]), energy_ratio_.push_back(v[7]);

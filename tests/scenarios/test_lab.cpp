@@ -126,7 +126,8 @@ TEST_CASE("jaws: the ISRM's curved jaws load the disc through their arc, 2P/(πD
   CHECK(s.walls[s.wall_index("bottom")].arc_radius == top.arc_radius);
   CHECK(jaws["peak_strain"].as<double>() > 0);
   // The same run again, on two threads and with xdmf frames: the same curve, bit for bit, and each jaw drawn as
-  // 32 segments on its arc.
+  // 32 segments on its arc. (This disc has fewer than 1,024 pairs, so only the integration is split; the
+  // threaded contact pass is checked by the determinism and law tests.)
   const std::string frames = " --set 'recorders=[{kind: series, every: 200}, {kind: report, phase: load, test: brazilian, every: 20},"
                              " {kind: xdmf, every: 100000}]'";
   const YAML::Node again = run_test("brazilian_jaws.yaml", "jaws_again", " --threads 2" + frames);

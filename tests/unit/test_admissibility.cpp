@@ -114,33 +114,51 @@ TEST_CASE("envelopes: the cheap lower bound never exceeds the shear strength, an
     CHECK(at_peak > 0.9);
     CHECK(at_tenth > 0.65);
   }
-  // The law's decision with the shortcut equals the decision from the exact envelope, over random loads.
-  JiangBondLaw::Params p = jiang(5e6, 100e6, 20e6, 0.5, "log", true);
-  p.k.kn = 1e10, p.k.ks = 5e9, p.thickness = 1e-3;
-  Random rng(3);
-  int shear_breaks = 0, kept = 0;
-  for (int trial = 0; trial < 20000; ++trial) {
-    ContactKinematics k{};
-    k.ri = k.rj = 1e-3;
-    k.dt = 1e-8;
-    const double b = p.width_factor * k.mean_radius(), bt = b * p.thickness;
-    const double rt_b = p.sigma_t * bt, rc_b = p.sigma_c * bt;
-    const double fn = (rng.uniform() * 1.2 - 0.1) * (rc_b + rt_b) - rt_b;
-    k.overlap = fn / p.k.kn;
-    JiangBondLaw::State s{};
-    JiangBondLaw::make_bond(s, 0, 1);
-    s.fs = (rng.uniform() * 2 - 1) * 1.2 * p.tau * bt;
-    const double fs_in = s.fs;
-    const ContactForce f = JiangBondLaw::force(k, s, p);
-    const double exact = p.envelope.shear(fn, rt_b, rc_b, p.tau * bt);
-    const bool inside = fn > -rt_b && fn < rc_b;
-    if (inside && std::abs(f.fs) > 0 && f.broke == BreakMode::none) ++kept;
-    if (inside) {
-      INFO("trial " << trial << " fn " << fn << " fs " << fs_in);
-      CHECK((f.broke == BreakMode::shear) == (std::abs(fs_in) >= exact));
-      shear_breaks += f.broke == BreakMode::shear;
+  // The law's decision with the shortcut equals the old decision (written out here) over random loads, for
+  // both interactions and both rolling strengths.
+  for (const bool elliptic : {false, true})
+    for (const bool plastic : {true, false}) {
+      JiangBondLaw::Params p = jiang(5e6, 100e6, 20e6, plastic ? 0.5 : 0.1, "log", plastic);
+      p.elliptic = elliptic;
+      p.k.kn = 1e10, p.k.ks = 5e9, p.thickness = 1e-3;
+      Random rng(3);
+      int modes[8] = {};
+      for (int trial = 0; trial < 20000; ++trial) {
+        ContactKinematics k{};
+        k.ri = k.rj = 1e-3;
+        k.dt = 1e-8;
+        const double b = p.width_factor * k.mean_radius(), bt = b * p.thickness;
+        const double rt = p.sigma_t * bt, rc = p.sigma_c * bt;
+        k.overlap = ((rng.uniform() * 1.2 - 0.1) * (rc + rt) - rt) / p.k.kn;
+        const double fn = p.k.kn * k.overlap;  // as the law computes it
+        JiangBondLaw::State s{};
+        JiangBondLaw::make_bond(s, 0, 1);
+        s.fs = (rng.uniform() * 2 - 1) * 1.2 * p.tau * bt;
+        s.m = (rng.uniform() * 2 - 1) * 0.6 * (fn + rt > 0 ? fn + rt : rt) * b / 2;
+        const double fs = s.fs, m = s.m;
+        BreakMode expected = BreakMode::none;
+        if (fn <= -rt) {
+          expected = BreakMode::tension;
+        } else if (fn >= rc) {
+          expected = BreakMode::compression;
+        } else {
+          const double rs = p.envelope.shear(fn, rt, rc, p.tau * bt), rr = JiangBondLaw::rolling_strength(p, fn, rt, rc, rs, b);
+          if (!elliptic) {
+            if (std::abs(fs) >= rs) expected = BreakMode::shear;
+            else if (std::abs(m) >= rr) expected = BreakMode::rolling;
+          } else {
+            const double a = rs > 0 ? (fs / rs) * (fs / rs) : 1e300, c = rr > 0 ? (m / rr) * (m / rr) : 1e300;
+            if (a + c >= 1) expected = a >= 1 ? BreakMode::shear : (c >= 1 ? BreakMode::rolling : BreakMode::combined);
+          }
+        }
+        const ContactForce f = JiangBondLaw::force(k, s, p);
+        INFO("elliptic " << elliptic << " plastic " << plastic << " trial " << trial << " fn " << fn << " fs " << fs << " m " << m);
+        REQUIRE(f.broke == expected);
+        ++modes[int(f.broke) & 7];
+      }
+      // Every outcome the combination allows occurs often enough to mean something.
+      CHECK(modes[int(BreakMode::none)] > 1000);
+      CHECK(modes[int(BreakMode::shear)] > 500);
+      CHECK(modes[int(BreakMode::rolling)] + modes[int(BreakMode::combined)] > 500);
     }
-  }
-  CHECK(shear_breaks > 1000);
-  CHECK(kept > 1000);
 }

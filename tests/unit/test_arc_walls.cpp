@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "framework/contact_geometry.hpp"
 #include "components/recorders/platen_contact.hpp"
@@ -171,4 +172,21 @@ TEST_CASE("platen contact: the contacts a platen carries, the arc of the disc th
   CHECK(c.contacts == 2);
   CHECK(c.arc * 180 / M_PI == Approx(0.5 * (20 + 0)));
   CHECK(c.offset * 180 / M_PI == Approx(0.5 * (0 + std::atan(0.1) * 180 / M_PI)));
+}
+
+TEST_CASE("arc walls: the jaws refuse a wall that does not exist, naming the file, line and key", "[arc][config]") {
+  const std::string dir = test::temp_dir("jaws_refusals");
+  std::filesystem::create_directories(dir);
+  auto scenario = [&](const std::string& name, const std::string& modifier) {
+    const std::string path = dir + "/" + name + ".yaml";
+    test::write_text(path, "seed: 1\ncontact_law: {name: linear, modulus: 10 GPa}\n"
+                           "specimen: {packer: hex_lattice, columns: 6, rows: 6, radius: 1 mm}\n"
+                           "phases:\n  - name: jaws\n    modifiers: [" + modifier + "]\n    stop: {steps: 1}\n");
+    return path;
+  };
+  const std::string missing = scenario("missing_wall", "{kind: jaws, walls: [lid]}");
+  auto r = test::run_cli("run " + missing + " --quiet --out " + dir + "/run_missing");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains(missing + ":6") && Catch::Contains("no wall named 'lid'"));
 }
