@@ -44,7 +44,7 @@ std::vector<Vec2> wall_polyline(const Wall& w, int segments) {
   // Turned from a toward b about the centre, through the arc's middle (−inward), in equal angles.
   const ArcCircle k = arc_circle(w);
   const Vec2 from = w.a - k.centre, middle = -w.inward;
-  const double sweep = 2 * std::acos(std::clamp(k.cos_half, -1.0, 1.0)) * (from.x() * middle.y() - from.y() * middle.x() >= 0 ? 1 : -1);
+  const double sweep = 2 * std::acos(std::clamp(k.cos_half, -1.0, 1.0)) * (cross(from, middle) >= 0 ? 1 : -1);
   std::vector<Vec2> pts;
   for (int s = 0; s <= segments; ++s) {
     const double t = sweep * s / segments, c = std::cos(t), sn = std::sin(t);
