@@ -2,10 +2,13 @@
 // user would (cut short, a value of the wrong kind, a unit of the wrong dimension, a key twice or misspelt, a
 // line lost, a tab, an unbalanced bracket), generated here rather than stored. `rockdem check` must answer
 // each with exit 2 and one line that names a file, or exit 0 for a variant that is still a valid scenario;
-// never a signal, another status, or more than 60 s.
+// never a signal, another status, or more than 60 s. ROCKDEM_CORPUS_STRIDE=N checks every Nth variant only:
+// the sanitizer run (.ci/sanitize) takes every second one, where each check costs five times as much, and the
+// plain build checks them all.
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <regex>
@@ -84,6 +87,9 @@ TEST_CASE("corpus: malformed variants of the shipped scenarios are refused with 
   const std::string scenarios = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios";
   const std::string dir = test::temp_dir("corpus");
   std::filesystem::create_directories(dir);
+  const char* stride_text = std::getenv("ROCKDEM_CORPUS_STRIDE");
+  const size_t stride = stride_text ? std::max(1, std::atoi(stride_text)) : 1;
+  size_t seen = 0;
   int total = 0, refused = 0, accepted = 0;
   double slowest = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(scenarios)) {
@@ -96,7 +102,7 @@ TEST_CASE("corpus: malformed variants of the shipped scenarios are refused with 
     if (text.find("\nsuite:") != std::string::npos || text.find("\ncontact_test:") != std::string::npos) continue;
     const std::vector<std::string> vs = variants(text);
     for (size_t k = 0; k < vs.size(); ++k) {
-      if (vs[k].empty()) continue;
+      if (vs[k].empty() || seen++ % stride != 0) continue;
       // Beside the copies, the scenario's own folder still resolves its relative files (laws, specimens).
       const std::string file = dir + "/" + e.path().stem().string() + "__" + std::to_string(k) + ".yaml";
       test::write_text(file, vs[k] + "\nscenario_folder: " + e.path().parent_path().string() + "\n");
@@ -117,7 +123,7 @@ TEST_CASE("corpus: malformed variants of the shipped scenarios are refused with 
       }
     }
   }
-  std::cout << "corpus: " << total << " variants, " << refused << " refused with exit 2, " << accepted
+  std::cout << "corpus: " << total << " variants (every " << stride << "), " << refused << " refused with exit 2, " << accepted
             << " still valid (exit 0), slowest check " << slowest << " s\n";
-  CHECK(refused >= 150);
+  CHECK(refused * int(stride) >= 150);
 }
