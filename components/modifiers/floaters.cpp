@@ -1,14 +1,14 @@
 // `floaters`: floater elimination of Potyondy & Cundall's (2004) material genesis. A floater is a disc with
 // fewer than `min_contacts` contacts (a wall contact counts), by the contact criterion of the bond installer:
 // gap between the surfaces below `gap` (0: touching or overlapping). Each round, every floater is moved and
-// enlarged onto the circle that meets three of its nearest neighbours (or walls) at a target gap — half the
-// criterion's gap inside it; for the touching criterion, the assembly's mean overlap — choosing the three that
-// enlarge it least, never shrinking it, never beyond `max_growth` of its radius and overlapping nothing else.
-// A floater no such circle fits is enlarged by at most `growth` of its radius toward its min_contacts-th
-// nearest surface. The assembly is then cycled to rest (the box walls holding `stress`) and the count
-// redone, until no floater is left or `max_rounds` is reached. Placing a floater where it just meets its
-// neighbours, rather than growing it into them, puts no force into stiff contacts: the rest of the packing
-// stays where it was. Masses follow the new radii.
+// enlarged onto the circle that meets three of its nearest neighbours (or walls, an arc as its circle) at a
+// target gap — half the criterion's gap inside it; for the touching criterion, the assembly's mean overlap —
+// choosing the three that enlarge it least, never shrinking it, never beyond `max_growth` of its radius and
+// overlapping nothing else. A floater no such circle fits is enlarged by at most `growth` of its radius toward
+// its min_contacts-th nearest surface. The assembly is then cycled to rest (the box walls holding `stress`, or
+// still) and the count redone, until no floater is left or `max_rounds` is reached. Placing a floater where it
+// just meets its neighbours, rather than growing it into them, puts no force into stiff contacts: the rest of
+// the packing stays where it was. Masses follow the new radii.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -17,6 +17,7 @@
 #include <Eigen/Dense>
 
 #include "components/analysis/homogeneity.hpp"
+#include "components/circle_stress.hpp"
 #include "framework/config.hpp"
 #include "framework/controller.hpp"
 #include "framework/errors.hpp"
@@ -44,15 +45,19 @@ class Floaters final : public Modifier {
   Floaters(FloaterSpec s, BuildContext ctx) : s_(s), ctx_(std::move(ctx)) {}
 
   void apply(Simulation& sim) override {
-    // A floater is fitted against a wall's line: a genesis step, run in the box before any jaw is put on.
+    // A servo translates its walls: it holds a stress on a box. Inside a circle of arcs (circle_expansion's) the
+    // radii are scaled to hold it instead; other arcs cannot hold one.
+    const std::optional<Circle> circle = closed_circle(sim.scene.walls);
     for (const Wall& w : sim.scene.walls)
-      if (w.arc_radius != 0) throw ConfigError("floaters: wall '" + w.name + "' is an arc; eliminate floaters before putting jaws on");
+      if (w.arc_radius != 0 && s_.stress > 0 && !circle)
+        throw ConfigError("floaters: wall '" + w.name + "' is an arc, and the walls are not a circle whose stress the radii can hold; leave out stress (the walls stay still)");
     Particles& p = sim.scene.particles;
-    const std::vector<double> original = p.radius;
+    // The radii before, kept in step with the common scaling of a circle's stress (which enlarges no floater).
+    std::vector<double> original = p.radius;
     const size_t before = count(sim);
     size_t now = before;
     int64_t rounds = 0;
-    std::unique_ptr<Controller> servo = s_.stress > 0 ? make_servo(sim.scene) : nullptr;
+    std::unique_ptr<Controller> servo = s_.stress > 0 && !circle ? make_servo(sim.scene) : nullptr;
     const double saved_damping = sim.scene.local_damping;
     while (now > 0 && rounds < s_.max_rounds) {
       ++rounds;
@@ -66,11 +71,17 @@ class Floaters final : public Modifier {
       }
       // To rest, so that the count that follows is of a settled packing (the phase after it then has
       // nothing left to move).
-      for (int64_t k = 1; k <= s_.cycles; ++k) {
-        sim.step(cs);
-        if (k % 100 == 0) {
-          const Measures m = measure(sim, StrainReference{});
-          if (m.unbalanced_ratio > 0 && m.unbalanced_ratio < s_.equilibrium && (!servo || servo->relative_error(sim.scene) < 0.01)) break;
+      if (circle && s_.stress > 0) {
+        const CircleStressOutcome held = hold_circle_stress(sim, *circle, {s_.stress, s_.equilibrium, 0.01, 1.0, s_.cycles});
+        for (double& r : original) r *= held.scale;
+        assign_masses(p, ctx_.material, sim.scene.thickness);
+      } else {
+        for (int64_t k = 1; k <= s_.cycles; ++k) {
+          sim.step(cs);
+          if (k % 100 == 0) {
+            const Measures m = measure(sim, StrainReference{});
+            if (m.unbalanced_ratio > 0 && m.unbalanced_ratio < s_.equilibrium && (!servo || servo->relative_error(sim.scene) < 0.01)) break;
+          }
         }
       }
       if (servo) servo->end(sim.scene);
@@ -108,13 +119,28 @@ class Floaters final : public Modifier {
     return size_t(std::count_if(counts.begin(), counts.end(), [&](int c) { return c < s_.min_contacts; }));
   }
 
-  // A neighbour of a floater: a disc (centre, radius) or a wall (a point on it and the unit normal into the
-  // specimen), with the surface gap to the floater as it stands.
+  // A neighbour of a floater: a disc (centre, radius), a straight wall (a point on it and the unit normal into
+  // the specimen) or an arc wall seen from inside its circle (centre, radius), with the surface gap to the
+  // floater as it stands.
+  enum class Kind { disc, line, arc };
   struct Neighbour {
-    bool wall;
+    Kind kind;
     Vec2 c, n;
     double r, gap;
   };
+
+  // The surface gap from a circle (x, ρ) to a neighbour, and its gradient in (x, y, ρ).
+  static double gap_to(const Neighbour& o, const Vec2& x, double rho, Eigen::RowVector3d* gradient = nullptr) {
+    if (o.kind == Kind::line) {
+      if (gradient) *gradient << o.n.x(), o.n.y(), -1;
+      return (x - o.c).dot(o.n) - rho;
+    }
+    const Vec2 d = x - o.c;
+    const double dist = d.norm();
+    const double sign = o.kind == Kind::disc ? 1 : -1;  // inside an arc's circle the gap closes as x leaves the centre
+    if (gradient) *gradient << sign * d.x() / dist, sign * d.y() / dist, -1;
+    return o.kind == Kind::disc ? dist - rho - o.r : o.r - dist - rho;
+  }
 
   // Solves for the circle (x, y, ρ) at surface gap g from each of three neighbours (a neighbour it touches
   // already keeps the overlap it has) by Newton's method from the floater's own circle; false when it does
@@ -124,17 +150,10 @@ class Floaters final : public Modifier {
       Eigen::Matrix3d J;
       Eigen::Vector3d f;
       for (int k = 0; k < 3; ++k) {
-        const double g = std::min(target, nb[k]->gap);
-        if (nb[k]->wall) {
-          f[k] = (x - nb[k]->c).dot(nb[k]->n) - rho - g;
-          J.row(k) << nb[k]->n.x(), nb[k]->n.y(), -1;
-        } else {
-          const Vec2 d = x - nb[k]->c;
-          const double dist = d.norm();
-          if (dist <= 0) return false;
-          f[k] = dist - rho - nb[k]->r - g;
-          J.row(k) << d.x() / dist, d.y() / dist, -1;
-        }
+        if (nb[k]->kind != Kind::line && (x - nb[k]->c).norm() <= 0) return false;
+        Eigen::RowVector3d gradient;
+        f[k] = gap_to(*nb[k], x, rho, &gradient) - std::min(target, nb[k]->gap);
+        J.row(k) = gradient;
       }
       if (f.cwiseAbs().maxCoeff() < 1e-9 * std::max(rho, 1e-300)) return rho > 0;
       const Eigen::Vector3d step = J.fullPivLu().solve(-f);
@@ -176,11 +195,19 @@ class Floaters final : public Modifier {
       for (size_t j = 0; j < p.size(); ++j) {
         if (j == i) continue;
         const double g = (p.pos[j] - p.pos[i]).norm() - p.radius[i] - p.radius[j];
-        if (g < reach) nb.push_back({false, p.pos[j], Vec2::Zero(), p.radius[j], g});
+        if (g < reach) nb.push_back({Kind::disc, p.pos[j], Vec2::Zero(), p.radius[j], g});
       }
       for (const Wall& w : sim.scene.walls) {
-        const double g = (p.pos[i] - w.a).dot(w.inward) - p.radius[i];
-        if (g < reach) nb.push_back({true, w.a, w.inward, 0, g});
+        Neighbour o{Kind::line, w.a, w.inward, 0, 0};
+        if (w.arc_radius != 0) {
+          // An arc is its circle where the floater faces it; beyond its ends it is another arc's, or nothing's.
+          const ArcCircle k = arc_circle(w);
+          const Vec2 d = p.pos[i] - k.centre;
+          if (-d.dot(w.inward) < k.cos_half * d.norm()) continue;
+          o = {Kind::arc, k.centre, Vec2::Zero(), w.arc_radius, 0};
+        }
+        o.gap = gap_to(o, p.pos[i], p.radius[i]);
+        if (o.gap < reach) nb.push_back(o);
       }
       std::sort(nb.begin(), nb.end(), [](const Neighbour& a, const Neighbour& b) { return a.gap < b.gap; });
       // A circle meets three neighbours: more than three contacts are left to the growth steps.
@@ -202,7 +229,7 @@ class Floaters final : public Modifier {
             // (for the touching criterion: no deeper than the target overlap).
             bool clear = true;
             for (const Neighbour& o : nb) {
-              const double g = o.wall ? (x - o.c).dot(o.n) - rho : (x - o.c).norm() - rho - o.r;
+              const double g = gap_to(o, x, rho);
               const double slack = 1e-9 * rho;
               if (o.gap < 0 ? (g < deepest - slack || g > slack) : g < std::min(target, 0.0) - slack) {
                 clear = false;
@@ -264,7 +291,7 @@ void register_floaters(Catalog& c) {
   t.integer("cycles", "limit on the steps the assembly is cycled to rest after each round").def(int64_t(50000)).min(1);
   t.number("equilibrium", units::none, "at rest when mean unbalanced / mean contact force is below this").def(1e-4).above(0).below(1);
   t.integer("max_rounds", "limit on the rounds of enlargement and cycling").def(int64_t(20)).min(1);
-  t.number("stress", units::stress, "isotropic stress the box walls hold while cycling (default: the walls stay still)").optional().above(0);
+  t.number("stress", units::stress, "isotropic stress the box walls hold while cycling, or inside a circle of arcs the radii, scaled together (default: the walls stay still)").optional().above(0);
   c.modifiers.add({"floaters", "enlarges discs with fewer than N contacts until they have N (floater elimination)", t,
                    [](const Params& p, const BuildContext& ctx) -> std::unique_ptr<Modifier> {
                      FloaterSpec s;

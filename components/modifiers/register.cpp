@@ -11,6 +11,7 @@ void register_floaters(Catalog& c);
 void register_voronoi_grains(Catalog& c);
 void register_flaw(Catalog& c);
 void register_jaws(Catalog& c);
+void register_platens(Catalog& c);
 
 void register_modifiers(Catalog& c) {
   register_bond_installer(c);
@@ -21,6 +22,7 @@ void register_modifiers(Catalog& c) {
   register_voronoi_grains(c);
   register_flaw(c);
   register_jaws(c);
+  register_platens(c);
 }
 
 }  // namespace rockdem

@@ -4,6 +4,7 @@
 // until the assembly is at rest.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -30,9 +31,10 @@ inline size_t disc_count(double area, double porosity, double r_min, double r_ma
 }
 
 // Places discs of the given radii at random centres in [lo, hi] (each wholly inside), not overlapping each
-// other nor any disc already in `p`. Throws when a disc finds no room in 10,000 tries.
+// other nor any disc already in `p`, and where `inside` (when given) accepts disc k's centre. Throws when a
+// disc finds no room in 10,000 tries.
 inline void place_random(Particles& p, const std::vector<double>& radii, const Vec2& lo, const Vec2& hi, Random& rng,
-                         const std::string& who) {
+                         const std::string& who, const std::function<bool(const Vec2&, size_t)>& inside = {}) {
   double rmax = 0;
   for (double r : radii) rmax = std::max(rmax, r);
   for (double r : p.radius) rmax = std::max(rmax, r);
@@ -56,6 +58,7 @@ inline void place_random(Particles& p, const std::vector<double>& radii, const V
     bool placed = false;
     for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
       const Vec2 x(rng.uniform(lo.x() + r, hi.x() - r), rng.uniform(lo.y() + r, hi.y() - r));
+      if (inside && !inside(x, k)) continue;
       // Always inside the grid: the rectangle has a cell of margin on every side.
       size_t cx = 1, cy = 1;
       cell_of(x, cx, cy);

@@ -4,6 +4,7 @@
 namespace rockdem {
 
 void register_radius_expansion(Catalog& c);
+void register_circle_expansion(Catalog& c);
 void register_from_file(Catalog& c);
 void register_hex_lattice(Catalog& c);
 void register_load(Catalog& c);
@@ -12,6 +13,7 @@ void register_gravity_deposition(Catalog& c);
 
 void register_packers(Catalog& c) {
   register_radius_expansion(c);
+  register_circle_expansion(c);
   register_from_file(c);
   register_hex_lattice(c);
   register_load(c);

@@ -1,0 +1,30 @@
+# Lac du Bonnet granite, Brazilian test with flat platens on the disc packed against its circle
+# (specimen_disc_circle.yaml, D = 30.2 mm): brazilian.yaml on that disc. The circle's halves become flat
+# platens touching the poles (`platens`), then seated and loaded as there; report.json gives σ_t = 2P/(πDt).
+name: ldb_brazilian_circle
+law: jiang_bond
+targets: lac_du_bonnet.yaml
+seed: 1
+vars:
+  r_min: 0.6 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
+  r_max: 0.996 mm
+  grain_size: 5 mm        # Voronoi grains: only a law file with a group_contact_law on grain_* uses them
+specimen: {packer: load, scenario: specimen_disc_circle.yaml, vars: {r_min: $r_min, r_max: $r_max}}
+recorders:
+  - {kind: series, every: 200}
+  - {kind: report, phase: load, test: brazilian, every: 20}
+phases:
+  - name: bond
+    modifiers:
+      - {kind: platens, walls: [top, bottom]}
+      - {kind: voronoi_grains, grain_size: $grain_size}
+      - {kind: bond_installer, gap: 0.01 mm}
+    stop: {steps: 1}
+  # The platens close on the poles under a seating stress small against the strength.
+  - name: seat
+    controllers: [{kind: servo_wall, walls: [top, bottom], stress: 1 MPa}]
+    stop: {equilibrium: 1.0e-3, servo_tolerance: 0.02, max_steps: 100000}
+    zero_velocities: true
+  - name: load
+    controllers: [{kind: platen, walls: [top, bottom], velocity: 0.05 m/s}]
+    stop: {peak_drop: 0.3, axial_strain: 0.05}
