@@ -42,7 +42,7 @@ struct FloaterSpec {
 
 class Floaters final : public Modifier {
  public:
-  Floaters(FloaterSpec s, BuildContext ctx) : s_(s), ctx_(std::move(ctx)) {}
+  Floaters(FloaterSpec s, BuildContext ctx, ConfigNode block) : s_(s), ctx_(std::move(ctx)), block_(std::move(block)) {}
 
   void apply(Simulation& sim) override {
     // A servo translates its walls: it holds a stress on a box. Inside a circle of arcs (circle_expansion's) the
@@ -50,7 +50,7 @@ class Floaters final : public Modifier {
     const std::optional<Circle> circle = closed_circle(sim.scene.walls);
     for (const Wall& w : sim.scene.walls)
       if (w.arc_radius != 0 && s_.stress > 0 && !circle)
-        throw ConfigError("floaters: wall '" + w.name + "' is an arc, and the walls are not a circle whose stress the radii can hold; leave out stress (the walls stay still)");
+        block_.child("stress").fail("floaters: wall '" + w.name + "' is an arc, and the walls are not a circle whose stress the radii can hold; leave out stress (the walls stay still)");
     Particles& p = sim.scene.particles;
     // The radii before, kept in step with the common scaling of a circle's stress (which enlarges no floater).
     std::vector<double> original = p.radius;
@@ -277,6 +277,7 @@ class Floaters final : public Modifier {
 
   FloaterSpec s_;
   BuildContext ctx_;
+  ConfigNode block_;  // where a refusal points: the floaters' block of the scenario
   size_t placed_ = 0, stepped_ = 0;  // over all rounds, for the log
 };
 
@@ -304,7 +305,7 @@ void register_floaters(Catalog& c) {
                      s.equilibrium = p.num("equilibrium");
                      s.max_rounds = p.integer("max_rounds");
                      if (p.has("stress")) s.stress = p.num("stress");
-                     return std::make_unique<Floaters>(s, ctx);
+                     return std::make_unique<Floaters>(s, ctx, p.block());
                    }});
 }
 
