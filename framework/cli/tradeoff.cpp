@@ -310,10 +310,20 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
     combined.sets.push_back(k + "=" + r->variant.value);
     combined.value += (combined.value.empty() ? "" : ", ") + k + "=" + r->variant.value;
   }
+  // Beside them the scenario as shipped (none of the reference's settings): what its users get today, and so
+  // what the recommendation gains over it.
+  const Variant shipped{"as shipped (the scenario's own settings)", "", "", {}};
+  std::vector<Variant> last{shipped};
+  if (best.size() > 1) last.push_back(combined);
+  const std::vector<Outcome> last_runs = run_all(last, "final").first;
+  const Row shipped_row = summarise(shipped, last_runs, 0);
   std::optional<Row> together;
-  if (best.size() > 1) {
-    together = summarise(combined, run_all({combined}, "recommended").first, 0);
-  }
+  if (best.size() > 1) together = summarise(combined, last_runs, ns);
+  auto verdict = [](const Row& r) {
+    return std::string(r.within ? "within the tolerance" : r.resolved ? "NOT within the tolerance"
+                                                                      : "the seeds cannot tell whether within the tolerance; " +
+                                                                            suite::fmt(r.seeds_to_resolve, 4) + " would");
+  };
 
   // The table.
   const Row& ref = rows[0];
@@ -351,15 +361,19 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
        << suite::fmt(r.platen_ratio, 3) << " | " << suite::fmt(r.energy_ratio, 3) << " | " << suite::fmt(r.inertial, 3) << " |\n";
   };
   for (const Row& r : rows) line(r);
+  line(shipped_row);
   if (together) line(*together);
   md << "\nThe reference's seed scatter (relative standard deviation over the seeds):";
   for (const auto& f : s.figures) md << " " << f << " " << pct(ref_scatter[f]) << " %;";
   md << "\n\n";
+  if (shipped_row.ok)
+    md << "As shipped: " << suite::fmt(ref.cpu / shipped_row.cpu, 3) << " × faster than the reference, largest error "
+       << pct(shipped_row.max_error) << " % (" << verdict(shipped_row) << ").\n\n";
   if (best.empty()) md << "No setting is cheaper than the reference within the tolerance.\n";
   else if (together)
     md << "Recommended for " << pct(s.tolerance) << " %: `" << combined.value << "`: together " << suite::fmt(ref.cpu / together->cpu, 3)
-       << " × faster than the reference, largest error " << pct(together->max_error) << " % ("
-       << (together->within ? "within" : "NOT within") << " the tolerance).\n";
+       << " × faster than the reference" << (shipped_row.ok ? " and " + suite::fmt(shipped_row.cpu / together->cpu, 3) + " × faster than as shipped" : "")
+       << ", largest error " << pct(together->max_error) << " % (" << verdict(*together) << ").\n";
   else
     md << "Recommended for " << pct(s.tolerance) << " %: `" << combined.value << "` (" << suite::fmt(ref.cpu / best.begin()->second->cpu, 3)
        << " × faster than the reference).\n";
@@ -381,6 +395,7 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
     return j;
   };
   for (const Row& r : rows) jrows.push_back(jrow(r));
+  json["as_shipped"] = jrow(shipped_row);
   if (together) json["recommended"] = jrow(*together);
   Json& scatter = json["reference_seed_scatter"] = Json::object();
   for (const auto& [f, v] : ref_scatter) scatter[f] = v;
@@ -415,6 +430,7 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
   std::sort(on_front.begin(), on_front.end(), [](const Row* a, const Row* b) { return a->cpu < b->cpu; });
   for (const Row* r : on_front) front.x.push_back(r->cpu), front.y.push_back(100 * r->max_error);
   chart.lines.push_back(front);
+  if (shipped_row.ok) chart.lines.push_back({"as shipped", {shipped_row.cpu}, {100 * shipped_row.max_error}, true});
   if (together && together->ok) chart.lines.push_back({"recommended, together", {together->cpu}, {100 * together->max_error}, true});
   chart.lines.push_back({"tolerance", {0, ref.cpu}, {100 * s.tolerance, 100 * s.tolerance}});
 

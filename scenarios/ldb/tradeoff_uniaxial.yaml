@@ -6,7 +6,7 @@
 tradeoff: ldb_uniaxial_tradeoff
 description: Lac du Bonnet uniaxial compression with jiang_bond, 827 discs; errors relative to a tight reference.
 scenario: uniaxial.yaml
-seeds: [1, 2, 3, 4, 5]
+seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16]
 reference: ["integration.safety=0.5", "phases.1.controllers.0.velocity=0.02 m/s", "phases.0.stop.equilibrium=1.0e-4"]
 tolerance: 0.02
 variants:

@@ -25,6 +25,11 @@ TEST_CASE("tradeoff: a variant equal to the reference has zero error, a faster p
   // Four times the platen speed: fewer steps, and the figures move.
   CHECK(fast["steps"].get<double>() < 0.9 * ref["steps"].get<double>());
   CHECK(fast["max_error"].get<double>() > 0.01);
+  // The scenario as shipped runs at the default safety factor, 0.8, which is the reference's: the same runs.
+  const Json& shipped = j["as_shipped"];
+  CHECK(shipped["steps"].get<double>() == ref["steps"].get<double>());
+  CHECK(shipped["max_error"].get<double>() == 0.0);
+  CHECK_THAT(test::read_text(out + "/tradeoff.md"), Catch::Contains("As shipped: ") && Catch::Contains("largest error 0.00 % (within the tolerance)"));
   // The reference's own value is never recommended as a saving.
   CHECK_THAT(test::read_text(out + "/tradeoff.md"), !Catch::Contains("Recommended for 50.00 %: `integration.safety=0.8`"));
 }
