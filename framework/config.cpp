@@ -449,14 +449,14 @@ std::string ParamSpec::range_text() const {
 }
 
 ParamSpec& ParamBuilder::spec() { return table_.specs()[index_]; }
-ParamBuilder& ParamBuilder::def(double v) { spec().default_value = YAML::Node(format_number(v)); return *this; }
-ParamBuilder& ParamBuilder::def(int64_t v) { spec().default_value = YAML::Node(std::to_string(v)); return *this; }
-ParamBuilder& ParamBuilder::def(bool v) { spec().default_value = YAML::Node(v ? "true" : "false"); return *this; }
-ParamBuilder& ParamBuilder::def(const char* v) { spec().default_value = YAML::Node(std::string(v)); return *this; }
+ParamBuilder& ParamBuilder::def(double v) { spec().default_value.emplace(format_number(v)); return *this; }
+ParamBuilder& ParamBuilder::def(int64_t v) { spec().default_value.emplace(std::to_string(v)); return *this; }
+ParamBuilder& ParamBuilder::def(bool v) { spec().default_value.emplace(v ? "true" : "false"); return *this; }
+ParamBuilder& ParamBuilder::def(const char* v) { spec().default_value.emplace(std::string(v)); return *this; }
 ParamBuilder& ParamBuilder::def_list(const std::vector<std::string>& v) {
   YAML::Node n(YAML::NodeType::Sequence);
   for (const auto& s : v) n.push_back(s);
-  spec().default_value = n;
+  spec().default_value.emplace(n);  // not `=`: that would write into a node another table shares
   return *this;
 }
 ParamBuilder& ParamBuilder::optional() { spec().optional = true; return *this; }

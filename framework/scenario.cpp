@@ -70,7 +70,9 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
     ParamTable t = law.table;
     for (ParamSpec& s : t.specs())
       if (parent.has(s.name)) {
-        s.default_value = YAML::Clone(parent.yaml()[s.name]);
+        // emplace, not `=`: a yaml-cpp node is a handle, and assigning to the copied table's default would
+        // write through into the catalogue's own table, the default of every scenario after this one.
+        s.default_value.emplace(YAML::Clone(parent.yaml()[s.name]));
         s.optional = false;
       }
     return t;

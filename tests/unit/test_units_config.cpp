@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <numbers>
 
+#include "framework/registry.hpp"
+#include "framework/scenario.hpp"
 #include "support.hpp"
 
 using namespace rockdem;
@@ -136,6 +138,24 @@ TEST_CASE("config: every file of the bad-input corpus is refused with file, line
     CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);  // one line
   }
   CHECK(files >= 20);
+}
+
+TEST_CASE("config: a scenario's law parameters leave the catalogue's defaults as they were", "[config]") {
+  // The wall block inherits contact_law's values through a copy of the law's table; that copy once wrote
+  // them into the catalogue's own defaults, so a second scenario in the same process (a test binary, a Lua
+  // driver) inherited the first one's unbonded_fraction.
+  auto default_of = [](const std::string& key) {
+    return Catalog::get().contact_laws.find("jiang_bond")->table.find(key)->default_text();
+  };
+  const std::string before = default_of("unbonded_fraction"), friction_before = default_of("friction");
+  Scenario::build(test::yaml(R"(seed: 1
+contact_law: {name: jiang_bond, kn: 1.0e7, tensile_strength: 1 MPa, compressive_strength: 40 MPa, shear_strength: 1 MPa, unbonded_fraction: 0.3, friction: 0.9}
+specimen: {packer: hex_lattice, columns: 4, rows: 4, radius: 1 mm}
+phases: [{name: rest, stop: {steps: 1}}]
+)"));
+  CHECK(before == "0");
+  CHECK(default_of("unbonded_fraction") == before);
+  CHECK(default_of("friction") == friction_before);
 }
 
 TEST_CASE("config: a missing scenario file and a bad --set are bad input", "[config][cli]") {
