@@ -254,12 +254,14 @@ struct Band {
 // Brazilian 38.3 → 28.1 MPa, φ 30.8 → 40.9°. The admissible jiang_bond set (laws/jiang_bond.yaml, from
 // calibrate_jiang_admissible.yaml) replaced the earlier one: E 74.3 GPa, UCS 113 MPa, direct tension 7.22 MPa,
 // Brazilian 19.6 MPa, φ 58.7° on this specimen (rockdem compare suite.yaml --laws jiang_bond,parallel_bond
-// --set vars.r_min=0.8mm --set vars.r_max=1.328mm).
+// --set vars.r_min=0.8mm --set vars.r_max=1.328mm). The suite's Brazilian test moved to the disc packed
+// against its circle, loaded through curved jaws (brazilian_circle_jaws.yaml): on the axis, not off it as the
+// carved disc was, jiang_bond 19.6 → 25.1 MPa and parallel_bond 28.1 → 58.4 MPa.
 const std::vector<Band> JIANG_BANDS = {{"young_modulus", 74.3e9, 0.20},      {"ucs", 113e6, 0.20},
-                                       {"direct_tensile_strength", 7.22e6, 0.30}, {"brazilian_strength", 19.6e6, 0.30},
+                                       {"direct_tensile_strength", 7.22e6, 0.30}, {"brazilian_strength", 25.1e6, 0.30},
                                        {"friction_angle", 58.7, 6.0}};
 const std::vector<Band> PB_BANDS = {{"young_modulus", 74.8e9, 0.15},       {"poisson_ratio", 0.243, 0.15}, {"ucs", 215e6, 0.20},
-                                    {"direct_tensile_strength", 68.1e6, 0.20}, {"brazilian_strength", 28.1e6, 0.30},
+                                    {"direct_tensile_strength", 68.1e6, 0.20}, {"brazilian_strength", 58.4e6, 0.30},
                                     {"friction_angle", 40.9, 6.0}};
 
 void check_bands(const YAML::Node& props, const std::vector<Band>& bands, const std::string& law) {
