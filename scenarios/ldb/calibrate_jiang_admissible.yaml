@@ -2,7 +2,9 @@
 # seeds, with the constraints of a sound bonded specimen. The free keys are the bond's tensile strength, its
 # stiffness, kn/ks, and the share of touching pairs left unbonded at installation (interlocking option (c) of
 # the README); rolling_factor stays at its physical bound, 1 (R_r = M_p), where the first trials put it.
-# Points whose set breaks a physical bound are refused by the runs and count as infeasible.
+# Points whose set breaks a physical bound are refused by the runs and count as infeasible. The start is the
+# best point of the first search (σ_t 130 → 215 MPa, kn/ks 1.5 → 2), which ran with the suite's earlier
+# Brazilian test (the carved disc); this search is against the suite's Brazilian test now.
 #   rockdem calibrate scenarios/ldb/calibrate_jiang_admissible.yaml --jobs 2
 calibrate: ldb_calibrate_jiang_admissible
 description: admissible jiang_bond against the Lac du Bonnet suite
@@ -10,10 +12,10 @@ suite: suite.yaml
 seeds: 5
 set: [law=jiang_bond_admissible]
 free:
-  - {key: contact_law.tensile_strength, lo: 40 MPa, hi: 300 MPa, log: true, start: 130 MPa}
+  - {key: contact_law.tensile_strength, lo: 40 MPa, hi: 300 MPa, log: true, start: 215.1 MPa}
   - {key: contact_law.unbonded_fraction, lo: 0.0, hi: 0.45, start: 0.3}
   - {key: contact_law.modulus, lo: 60 GPa, hi: 250 GPa, log: true, start: 140 GPa}
-  - {key: contact_law.stiffness_ratio, lo: 1.0, hi: 3.0, start: 1.5}
+  - {key: contact_law.stiffness_ratio, lo: 1.0, hi: 3.0, start: 2.0}
 figures:
   - {figure: ucs, weight: 1}
   - {figure: young_modulus, weight: 1}

@@ -8,6 +8,9 @@
 # Brazilian 11.2 ± 2.2 MPa, direct tension 8.0 ± 2.1 MPa, φ 55.9 ± 2.0°, σ_cd/UCS 0.85 (the search's own point:
 # UCS 109 ± 7 MPa). The UCS is half the granite's: no admissible point
 # of the search reached more than about 14 × its own direct tensile strength (the README says which bound binds).
+# The search ran with the suite's Brazilian test of then, the carved disc (loaded off its axis); on the suite's
+# test now, the disc packed against its circle in the ISRM jaws, this file's Brazilian is 14.5 ± 1.5 MPa and the
+# search's objective 39.7 instead of 26.5.
 description: jiang_bond (log envelope, plastic rolling strength), physically admissible, calibrated to Lac du Bonnet granite
 contact_law:
   name: jiang_bond

@@ -4,6 +4,8 @@
 # E 71.2 GPa, ν 0.31, UCS 197 MPa, σ_ci/UCS 0.70, Brazilian 11.2 MPa, direct tension 60.2 MPa, φ 33.0°,
 # c 54.4 MPa, σc/σt 17.6 (Brazilian) and 3.3 (direct tension): the flat envelope and the low ratio of
 # compressive to direct tensile strength known of the plain BPM.
+# The Brazilian figures above are the carved disc's, loaded off its axis; on the suite's Brazilian test now (the
+# disc packed against its circle, in the ISRM jaws) this set gives 39.9 ± 4.7 MPa (seeds 1–5).
 description: parallel_bond calibrated to the E and UCS of Lac du Bonnet granite
 contact_law:
   name: parallel_bond
