@@ -267,6 +267,7 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
     row.platen_ratio = mean(platen), row.energy_ratio = mean(energy), row.inertial = mean(inertial);
     if (!row.ok) return row;
     // Paired by seed: the same seed's reference run is the baseline, so the scatter between seeds cancels.
+    bool fits = true, outside = false;
     for (const auto& f : s.figures) {
       std::vector<double> e;
       for (size_t k = 0; k < ns; ++k)
@@ -276,9 +277,14 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
       row.max_error = std::max(row.max_error, std::isfinite(m) ? std::abs(m) : 1e300);
       const double sd = sample_sd(e);
       row.seeds_to_resolve = std::max(row.seeds_to_resolve, std::ceil(4 * sd * sd / (s.tolerance * s.tolerance)));
-      row.resolved = row.resolved && 2 * se <= s.tolerance;
+      // Within when the error and two standard errors fit in the tolerance; outside when, two standard errors
+      // toward zero, it still does not; else the seeds cannot tell.
+      const double a = std::isfinite(m) ? std::abs(m) : 1e300;
+      fits = fits && a + 2 * se <= s.tolerance;
+      outside = outside || a - 2 * se > s.tolerance;
     }
-    row.within = row.max_error <= s.tolerance && row.resolved;
+    row.within = fits;
+    row.resolved = fits || outside;
     return row;
   };
 
@@ -337,8 +343,9 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
         }() + "`")
      << ". Errors are relative to the reference's mean, paired by seed (mean ± standard error over the seeds), in %; "
      << "a figure's error below the reference's seed scatter is marked *. Tolerance " << pct(s.tolerance)
-     << " %: a value is within it when its largest error is, and two standard errors fit in it (else the seeds "
-     << "cannot tell; the column gives the seeds that would).\n\n"
+     << " %: a value is within it when every error, two standard errors added, fits in it, and outside it when "
+     << "one, two standard errors taken off, does not (else the seeds cannot tell; the column gives the seeds that "
+     << "would resolve the tolerance).\n\n"
      << "| setting | value | CPU [s] | steps | speed-up |";
   for (const auto& f : s.figures) md << " " << f << " [%] |";
   md << " max error [%] | within " << pct(s.tolerance) << " % | seeds to resolve it | Pareto | top/bottom platen stress | kinetic / strain energy | inertial number |\n|---|---|---|---|---|";

@@ -12,7 +12,8 @@
 # test now, the disc packed against its circle in the ISRM jaws, this file's Brazilian is 14.5 ± 1.5 MPa and the
 # search's objective 39.7 instead of 26.5. A second search against the suite now, from this set (the same command;
 # 18 points, scenarios/ldb/measured/calibrate_jiang_admissible_2/), found nothing better beyond the noise of a
-# five-seed objective: its best, 36.2 at σ_t = 190 MPa, trades UCS (94 MPa) for the tensile strengths.
+# five-seed objective (three points within 1.5 % of each other on every key scored 36.2, 38.1 and 40.9): its
+# best, 36.2 at σ_t = 190 MPa, trades UCS (94 MPa) for the tensile strengths.
 description: jiang_bond (log envelope, plastic rolling strength), physically admissible, calibrated to Lac du Bonnet granite
 contact_law:
   name: jiang_bond
