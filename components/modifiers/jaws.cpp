@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "components/modifiers/wall_reshape.hpp"
 #include "framework/errors.hpp"
 #include "framework/measure.hpp"
 #include "framework/modifier.hpp"
@@ -35,10 +36,7 @@ class Jaws final : public Modifier {
     for (size_t i = 0; i < p.size(); ++i) radius = std::max(radius, (p.pos[i] - c).norm() + p.radius[i]);
     const double jaw = radius_ratio_ * radius, half_chord = chord_ratio_ * radius;
     for (const std::string& name : names_) {
-      const int index = scene.wall_index(name);
-      if (index < 0) block_.child("walls").fail("jaws: no wall named '" + name + "' in the specimen");
-      Wall& w = scene.walls[index];
-      if (w.inward.norm() == 0) block_.child("walls").fail("jaws: wall '" + name + "' has no inward direction");
+      Wall& w = wall_to_reshape(scene, name, block_, "jaws");
       const Vec2 in = w.inward.normalized(), out = -in, across = perp(out);
       // The jaw's middle (its apex) goes where the jaw, coming in along the axis, first meets a disc: disc i
       // touches the jaw's circle from inside when the apex is at y − √((R − r)² − x²) + R (x, y: the disc's
@@ -51,19 +49,10 @@ class Jaws final : public Modifier {
       }
       const Vec2 centre = c + (apex - jaw) * out;
       const Vec2 mid_chord = centre + std::sqrt(jaw * jaw - half_chord * half_chord) * out;
-      // The ends in the order the wall had them, so that a and b keep their sides.
-      const double side = (w.b - w.a).dot(across) >= 0 ? 1 : -1;
-      w.a = mid_chord - side * half_chord * across;
-      w.b = mid_chord + side * half_chord * across;
-      w.inward = in;
-      w.arc_radius = jaw;
-      w.force.setZero();
-      w.contacts = 0;
+      reshape_wall(w, mid_chord - half_chord * across, mid_chord + half_chord * across, across, in, jaw);
       check_clear(p, w, block_);
     }
-    // Wall contacts are indexed by wall and carry their shear history against the old face: they start afresh.
-    sim.contacts->load(ContactStateBlock{}, true);
-    sim.invalidate_neighbors();
+    restart_wall_contacts(sim);
     std::ostringstream os;
     os << "jaws: ";
     for (const auto& n : names_) os << n << " ";

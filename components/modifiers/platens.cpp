@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "components/modifiers/wall_reshape.hpp"
 #include "framework/errors.hpp"
 #include "framework/measure.hpp"
 #include "framework/modifier.hpp"
@@ -29,10 +30,7 @@ class Platens final : public Modifier {
     std::ostringstream os;
     os << "platens:";
     for (const std::string& name : names_) {
-      const int index = scene.wall_index(name);
-      if (index < 0) block_.child("walls").fail("platens: no wall named '" + name + "' in the specimen");
-      Wall& w = scene.walls[index];
-      if (w.inward.norm() == 0) block_.child("walls").fail("platens: wall '" + name + "' has no inward direction");
+      Wall& w = wall_to_reshape(scene, name, block_, "platens");
       const Vec2 in = w.inward.normalized(), out = -in, across = perp(out);
       double face = -1e300, lo_across = 1e300, hi_across = -1e300;
       for (size_t i = 0; i < p.size(); ++i) {
@@ -43,20 +41,10 @@ class Platens final : public Modifier {
       }
       const double overhang = 0.2 * (hi_across - lo_across);
       const Vec2 on_face = c + face * out;
-      // The ends in the order the wall had them, so that a and b keep their sides.
-      const bool forward = (w.b - w.a).dot(across) >= 0;
-      const Vec2 first = on_face + (lo_across - overhang) * across, last = on_face + (hi_across + overhang) * across;
-      w.a = forward ? first : last;
-      w.b = forward ? last : first;
-      w.inward = in;
-      w.arc_radius = 0;
-      w.force.setZero();
-      w.contacts = 0;
+      reshape_wall(w, on_face + (lo_across - overhang) * across, on_face + (hi_across + overhang) * across, across, in, 0);
       os << " " << name << " at " << face << " m from (" << c.x() << ", " << c.y() << ")";
     }
-    // Wall contacts are indexed by wall and carry their shear history against the old face: they start afresh.
-    sim.contacts->load(ContactStateBlock{}, true);
-    sim.invalidate_neighbors();
+    restart_wall_contacts(sim);
     sim.log.line(os.str());
   }
   std::string describe() const override { return "flat platens"; }
