@@ -10,11 +10,6 @@
 
 namespace rockdem {
 
-struct Circle {
-  Vec2 centre = Vec2::Zero();
-  double radius = 0;
-};
-
 // The circle the walls close: every wall an arc, all of one circle, spanning it whole (circle_expansion's two
 // halves). None otherwise.
 std::optional<Circle> closed_circle(const std::vector<Wall>& walls);

@@ -249,6 +249,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
     if (!pair_rules_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene);
     const Particles& p = scene.particles;
     ContactSums out;
+    const bool clumped = !scene.clumps.empty();
     if (disc_sums) disc_sums->assign(4 * p.size(), 0.0);
     auto add = [&](uint32_t i, const Vec2& branch, const Vec2& f) {  // i's branch to the contact, the force on i
       const double m[4] = {branch.x() * f.x(), branch.x() * f.y(), branch.y() * f.x(), branch.y() * f.y()};
@@ -266,8 +267,14 @@ class ContactForces final : public ContactModel, public ContactProbe {
       ++out.particle_contacts;
       out.max_overlap_ratio = std::max(out.max_overlap_ratio, k.overlap / std::min(p.radius[i], p.radius[j]));
       out.sum_force += fj.norm();
-      add(i, p.radius[i] * n, -fj);
-      add(j, -p.radius[j] * n, fj);
+      if (clumped) {  // the branch from the body's centre: a member alone is not in equilibrium, its clump is
+        const Vec2 point = p.pos[i] + p.radius[i] * n;
+        add(i, point - body_centre(p, scene.clumps, i), -fj);
+        add(j, point - body_centre(p, scene.clumps, j), fj);
+      } else {
+        add(i, p.radius[i] * n, -fj);
+        add(j, -p.radius[j] * n, fj);
+      }
       k.ri = p.radius[i];
       k.rj = p.radius[j];
       out.strain_energy += Law::strain_energy(s, k, params_of(c));
@@ -284,7 +291,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
       ++out.wall_contacts;
       out.max_overlap_ratio = std::max(out.max_overlap_ratio, k.overlap / p.radius[i]);
       out.sum_force += on_wall.norm();
-      add(i, p.radius[i] * n, -on_wall);
+      add(i, clumped ? Vec2(p.pos[i] + p.radius[i] * n - body_centre(p, scene.clumps, i)) : Vec2(p.radius[i] * n), -on_wall);
       k.ri = p.radius[i];
       out.strain_energy += Law::strain_energy(s, k, wall_params(wall_pairs_.first[c]));
     }
@@ -316,6 +323,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
       kt[i] += std::max(kn, ks);
       kr[i] += ks * p.radius[i] * p.radius[i] + Law::max_rotational_stiffness(pw, p.radius[i]);
     }
+    if (!scene.clumps.empty()) return clump_timestep(scene);
     double best = 1e300;
     bool rotation = needs_rotation();
     for (size_t i = 0; i < n; ++i) {
@@ -323,6 +331,65 @@ class ContactForces final : public ContactModel, public ContactProbe {
       double k = std::max(kt[i], Law::max_normal_stiffness(pp_, p.radius[i], p.radius[i]));
       best = std::min(best, std::sqrt(p.mass[i] / k));
       if (rotation && kr[i] > 0) best = std::min(best, std::sqrt(p.inertia[i] / kr[i]));
+    }
+    return best;
+  }
+
+  // With clumps, per body: a clump's translational stiffness is the sum over its members' contacts, its
+  // rotational one Σ k·ℓ² + k_rot with ℓ the contact point's lever arm about the clump's centroid, against
+  // the clump's own mass and inertia. Free discs as above.
+  double clump_timestep(const Scene& scene) const {
+    const Particles& p = scene.particles;
+    const Clumps& cl = scene.clumps;
+    const size_t n = p.size();
+    std::vector<double> kt(n, 0.0), kr(n, 0.0);  // per free disc, or at the clump's first member
+    auto body = [&](uint32_t i) { return p.clump[i] < 0 ? i : cl.members[cl.first[size_t(p.clump[i])]]; };
+    auto add = [&](uint32_t i, const Vec2& point, double kn, double ks, double krot) {
+      const uint32_t b = body(i);
+      kt[b] += std::max(kn, ks);
+      if (p.clump[i] < 0) kr[b] += ks * p.radius[i] * p.radius[i] + krot;
+      else kr[b] += std::max(kn, ks) * (point - cl.pos[size_t(p.clump[i])]).squaredNorm() + krot;
+    };
+    for (size_t c = 0; c < pairs_.size(); ++c) {
+      const uint32_t i = pairs_.first[c], j = pairs_.second[c];
+      const typename Law::Params& pc = params_of(c);
+      const double kn = Law::max_normal_stiffness(pc, p.radius[i], p.radius[j]);
+      const double ks = Law::max_shear_stiffness(pc, p.radius[i], p.radius[j]);
+      const double krot = Law::max_rotational_stiffness(pc, 2 * p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]));
+      const Vec2 d = p.pos[j] - p.pos[i];
+      const double len = d.norm();
+      const Vec2 point = len > 0 ? Vec2(p.pos[i] + p.radius[i] / len * d) : p.pos[i];
+      add(i, point, kn, ks, krot);
+      add(j, point, kn, ks, krot);
+    }
+    for (size_t c = 0; c < wall_pairs_.size(); ++c) {
+      const uint32_t i = wall_pairs_.second[c];
+      const typename Law::Params& pw = wall_params(wall_pairs_.first[c]);
+      const Vec2 point = closest_on_wall(scene.walls[wall_pairs_.first[c]], p.pos[i]);
+      add(i, point, Law::max_normal_stiffness(pw, p.radius[i], 0), Law::max_shear_stiffness(pw, p.radius[i], 0),
+          Law::max_rotational_stiffness(pw, p.radius[i]));
+    }
+    double best = 1e300;
+    const bool rotation = needs_rotation();
+    for (size_t i = 0; i < n; ++i) {
+      const double k_one = Law::max_normal_stiffness(pp_, p.radius[i], p.radius[i]);
+      if (p.clump[i] < 0) {
+        const double k = std::max(kt[i], k_one);
+        best = std::min(best, std::sqrt(p.mass[i] / k));
+        if (rotation && kr[i] > 0) best = std::min(best, std::sqrt(p.inertia[i] / kr[i]));
+      } else if (body(i) == i) {
+        // A clump with no neighbour yet will meet one at its reach.
+        const size_t c = size_t(p.clump[i]);
+        double reach = 0;
+        for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k)
+          reach = std::max(reach, cl.offset[k].norm() + p.radius[cl.members[k]]);
+        // Translation and rotation are coupled through the lever arms (a contact off the centroid line moves
+        // both): a single contact at lever a has ω² = k/M + k·a²/I, and the sum bounds the highest
+        // frequency of many, so the step uses it rather than the smaller of the two alone.
+        const double k = std::max(kt[i], k_one);
+        const double w2 = k / cl.mass[c] + std::max(kr[i], k_one * reach * reach) / cl.inertia[c];
+        best = std::min(best, 1 / std::sqrt(w2));
+      }
     }
     return best;
   }

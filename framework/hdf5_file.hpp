@@ -81,6 +81,7 @@ class H5File {
     else if constexpr (std::is_same_v<T, uint32_t>) return H5T_NATIVE_UINT32;
     else if constexpr (std::is_same_v<T, uint64_t>) return H5T_NATIVE_UINT64;
     else if constexpr (std::is_same_v<T, uint8_t>) return H5T_NATIVE_UINT8;
+    else if constexpr (std::is_same_v<T, int32_t>) return H5T_NATIVE_INT32;
     else static_assert(sizeof(T) == 0, "unsupported HDF5 element type");
   }
   hid_t id_ = -1;

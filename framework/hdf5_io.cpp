@@ -84,6 +84,28 @@ void save_state(const std::string& path, const Simulation& sim, const std::map<s
     f.write("particles/material", p.material.data(), n);
     f.write("particles/groups", p.groups.data(), n);
     f.write("particles/fixed", p.fixed.data(), n);
+    if (!s.clumps.empty()) {
+      // Clumps: particles/clump names each member's clump (-1: a body of its own); clumps/ holds the bodies'
+      // state, one row per clump, and their members in clump order (members of clump c: rows first[c] ..
+      // first[c + 1] of members, offset and angle_offset).
+      const Clumps& cl = s.clumps;
+      const size_t nc = cl.size(), nm = cl.members.size();
+      f.write("particles/clump", p.clump.data(), n);
+      f.group("clumps");
+      f.write("clumps/position", cl.pos.data()->data(), nc, 2);
+      f.write("clumps/velocity", cl.vel.data()->data(), nc, 2);
+      f.write("clumps/force", cl.force.data()->data(), nc, 2);
+      f.write("clumps/angle", cl.angle.data(), nc);
+      f.write("clumps/angular_velocity", cl.omega.data(), nc);
+      f.write("clumps/torque", cl.torque.data(), nc);
+      f.write("clumps/mass", cl.mass.data(), nc);
+      f.write("clumps/inertia", cl.inertia.data(), nc);
+      f.write("clumps/fixed", cl.fixed.data(), nc);
+      f.write("clumps/first", cl.first.data(), nc + 1);
+      f.write("clumps/members", cl.members.data(), nm);
+      f.write("clumps/offset", cl.offset.data()->data(), nm, 2);
+      f.write("clumps/angle_offset", cl.angle_offset.data(), nm);
+    }
     f.group("walls");
     std::vector<std::string> names;
     std::vector<double> ab, inward, vel, force, arc_radius;
@@ -199,6 +221,49 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
     scalars("particles/material", p.material);
     scalars("particles/groups", p.groups);
     scalars("particles/fixed", p.fixed);
+    s.clumps.clear();
+    if (f.exists("clumps")) {
+      scalars("particles/clump", p.clump);
+      Clumps& cl = s.clumps;
+      auto rows = [&](const std::string& name, size_t count, size_t width) {
+        auto raw = f.read<double>(name, width);
+        if (raw.size() != count * width) throw H5Error(name + " has the wrong length");
+        return raw;
+      };
+      cl.first = f.read<uint32_t>("clumps/first");
+      if (cl.first.empty() || cl.first.front() != 0) throw H5Error("clumps/first must start at 0");
+      const size_t nc = cl.first.size() - 1;
+      cl.members = f.read<uint32_t>("clumps/members");
+      const size_t nm = cl.members.size();
+      for (size_t c = 0; c < nc; ++c)
+        if (cl.first[c + 1] <= cl.first[c] || cl.first[c + 1] > nm) throw H5Error("clumps/first is not increasing within members");
+      if (cl.first.back() != nm) throw H5Error("clumps/first does not end at the member count");
+      for (size_t c = 0; c < nc; ++c)
+        for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k)
+          if (cl.members[k] >= n || p.clump[cl.members[k]] != int32_t(c)) throw H5Error("clumps/members disagrees with particles/clump");
+      auto to_vec2 = [](const std::vector<double>& raw) {
+        std::vector<Vec2> out(raw.size() / 2);
+        for (size_t k = 0; k < out.size(); ++k) out[k] = Vec2(raw[2 * k], raw[2 * k + 1]);
+        return out;
+      };
+      cl.pos = to_vec2(rows("clumps/position", nc, 2));
+      cl.vel = to_vec2(rows("clumps/velocity", nc, 2));
+      cl.force = to_vec2(rows("clumps/force", nc, 2));
+      cl.angle = rows("clumps/angle", nc, 1);
+      cl.omega = rows("clumps/angular_velocity", nc, 1);
+      cl.torque = rows("clumps/torque", nc, 1);
+      cl.mass = rows("clumps/mass", nc, 1);
+      cl.inertia = rows("clumps/inertia", nc, 1);
+      for (size_t c = 0; c < nc; ++c)
+        if (!(cl.mass[c] > 0) || !(cl.inertia[c] > 0)) throw H5Error("clumps/mass and clumps/inertia must be positive");
+      cl.fixed = f.read<uint8_t>("clumps/fixed");
+      if (cl.fixed.size() != nc) throw H5Error("clumps/fixed has the wrong length");
+      cl.offset = to_vec2(rows("clumps/offset", nm, 2));
+      cl.angle_offset = rows("clumps/angle_offset", nm, 1);
+      size_t members = 0;
+      for (int32_t c : p.clump) members += c >= 0;
+      if (members != nm) throw H5Error("particles/clump names members that clumps/members lacks");
+    }
     s.time = f.attr_double("/", "time");
     s.step = uint64_t(f.attr_double("/", "step"));
     s.dt = f.attr_double("/", "dt");

@@ -20,7 +20,9 @@ inline double damped(double f, double v, double alpha) {
   return f - alpha * std::abs(f) * double((v > 0) - (v < 0));
 }
 
-template <bool Rotation>
+// With `Clumped`, clump members are left to the clump pass (framework/clumps.hpp), which needs their places
+// unchanged: it sums their forces' moments about the clump's centroid at the places they acted at.
+template <bool Rotation, bool Clumped = false>
 MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, int threads) {
   double max_disp2 = 0, max_step2 = 0;  // max is exact in any order: thread count does not matter
   long not_finite = 0;
@@ -34,8 +36,11 @@ MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, in
   double* angle = p.angle.data();
   const double* torque = p.torque.data();
   const double* inv_i = p.inv_inertia.data();
+  const int32_t* clump = p.clump.data();
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_disp2, max_step2) reduction(+ : not_finite) if (threads > 1)
   for (long i = 0; i < n; ++i) {
+    if constexpr (Clumped)
+      if (clump[i] >= 0) continue;
     Vec2 v = vel[i];
     const Vec2 f = force[i];
     if (fixed[i] == 0) {

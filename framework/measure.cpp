@@ -255,6 +255,7 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
   m.max_overlap_ratio = cs.max_overlap_ratio;
   double ke = 0, unbalanced = 0;
   for (size_t i = 0; i < p.size(); ++i) {
+    if (p.clump[i] >= 0) continue;  // a clump's members are counted as its body, below
     ke += 0.5 * p.mass[i] * p.vel[i].squaredNorm() + 0.5 * p.inertia[i] * p.omega[i] * p.omega[i];
     // A held component's force is a support's reaction, not an imbalance: counting it, a clamped or gripped
     // specimen could never reach equilibrium. A disc held in translation but free to turn is balanced only
@@ -263,6 +264,22 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
     if (!held) unbalanced += p.force[i].norm();
     else if ((held & (fix_x | fix_y)) == (fix_x | fix_y)) unbalanced += held & fix_rotation ? 0.0 : std::abs(p.torque[i]) / p.radius[i];
     else unbalanced += Vec2(held & fix_x ? 0.0 : p.force[i].x(), held & fix_y ? 0.0 : p.force[i].y()).norm();
+  }
+  // A clump balances as one body: its members' forces are not each zero at rest, their sum and the torque
+  // about the centroid are (the torque counted as a force at the clump's reach).
+  const Clumps& cl = s.clumps;
+  size_t bodies = p.size();
+  for (size_t c = 0; c < cl.size(); ++c) {
+    bodies -= cl.member_count(c) - 1;
+    ke += 0.5 * cl.mass[c] * cl.vel[c].squaredNorm() + 0.5 * cl.inertia[c] * cl.omega[c] * cl.omega[c];
+    const uint8_t held = cl.fixed[c];
+    double reach = 0;
+    for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k)
+      reach = std::max(reach, cl.offset[k].norm() + p.radius[cl.members[k]]);
+    const double turn = held & fix_rotation ? 0.0 : std::abs(cl.torque[c]) / reach;
+    if (!held) unbalanced += cl.force[c].norm() + turn;
+    else if ((held & (fix_x | fix_y)) == (fix_x | fix_y)) unbalanced += turn;
+    else unbalanced += Vec2(held & fix_x ? 0.0 : cl.force[c].x(), held & fix_y ? 0.0 : cl.force[c].y()).norm() + turn;
   }
   m.kinetic_energy = ke;
   if (sim.contacts->has_bonds()) {
@@ -274,7 +291,7 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
   }
   size_t ncontacts = cs.particle_contacts + cs.wall_contacts;
   m.unbalanced_ratio = (ncontacts > 0 && cs.sum_force > 0)
-                           ? (unbalanced / double(p.size())) / (cs.sum_force / double(ncontacts))
+                           ? (unbalanced / double(bodies)) / (cs.sum_force / double(ncontacts))
                            : 1.0;  // nothing touches: not an equilibrium
   return m;
 }

@@ -60,6 +60,7 @@ void NeighborList::build(const Particles& p, const std::vector<Wall>& walls, dou
   for (size_t i = 0; i < n; ++i) {
     const Vec2 xi = p.pos[i];
     const double ri = p.radius[i];
+    const int32_t body = p.clump[i];
     size_t cx = cell_of[i] % nx, cy = cell_of[i] / nx;
     found.clear();
     for (size_t yy = (cy > 0 ? cy - 1 : 0); yy <= std::min(ny - 1, cy + 1); ++yy) {
@@ -68,6 +69,7 @@ void NeighborList::build(const Particles& p, const std::vector<Wall>& walls, dou
         for (uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
           uint32_t j = cell_items_[k];
           if (j <= i) continue;
+          if (body >= 0 && p.clump[j] == body) continue;  // members of one clump never touch each other
           double cut = ri + p.radius[j] + skin;
           if ((p.pos[j] - xi).squaredNorm() < cut * cut) found.push_back(j);
         }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/clumps.hpp"
 #include "framework/flaw.hpp"
 #include "framework/particles.hpp"
 #include "framework/walls.hpp"
@@ -12,6 +13,7 @@ namespace rockdem {
 
 struct Scene {
   Particles particles;
+  Clumps clumps;  // rigid bodies of several particles; a particle in none is a body of its own
   std::vector<Wall> walls;
   BoundaryBox box;
   std::vector<std::string> group_names;  // bit g of Particles::groups is group_names[g]

@@ -34,6 +34,16 @@ void Simulation::prepare() {
   skin_ = skin_setting > 0 ? skin_setting : 0.25 * mean_r;
   scene.box = BoundaryBox::find(scene.walls);
   rotation = contacts->needs_rotation();
+  if (!scene.clumps.empty()) {
+    place_members(p, scene.clumps);
+    // What a law reads of a member's mass (a dashpot's effective mass) is its body's.
+    const Clumps& cl = scene.clumps;
+    for (size_t c = 0; c < cl.size(); ++c)
+      for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k) {
+        p.inv_mass[cl.members[k]] = 1.0 / cl.mass[c];
+        p.inv_inertia[cl.members[k]] = 1.0 / cl.inertia[c];
+      }
+  }
   force_rebuild_ = true;
 }
 
@@ -92,8 +102,19 @@ void Simulation::step(const std::vector<Controller*>& controllers) {
   stage_times_[2].seconds += std::chrono::duration<double>(t3 - t2).count();
 
   const Vec2* ref = neighbors.reference_positions().data();
-  MotionStats ms = rotation ? integrate<true>(p, scene.dt, scene.local_damping, ref, threads)
-                            : integrate<false>(p, scene.dt, scene.local_damping, ref, threads);
+  MotionStats ms;
+  if (scene.clumps.empty()) {
+    ms = rotation ? integrate<true>(p, scene.dt, scene.local_damping, ref, threads)
+                  : integrate<false>(p, scene.dt, scene.local_damping, ref, threads);
+  } else {
+    // The free discs, then the clumps, which place their members rigidly.
+    ms = rotation ? integrate<true, true>(p, scene.dt, scene.local_damping, ref, threads)
+                  : integrate<false, true>(p, scene.dt, scene.local_damping, ref, threads);
+    const MotionStats mc = integrate_clumps(p, scene.clumps, scene.dt, scene.local_damping, ref, threads);
+    ms.max_disp2 = std::max(ms.max_disp2, mc.max_disp2);
+    ms.max_step2 = std::max(ms.max_step2, mc.max_step2);
+    ms.not_finite += mc.not_finite;
+  }
   for (Wall& w : scene.walls) {
     Vec2 d = w.velocity * scene.dt;
     w.a += d;

@@ -28,9 +28,10 @@ class Carve final : public Modifier {
     std::vector<uint32_t> keep;
     for (uint32_t i = 0; i < p.size(); ++i)
       if ((p.pos[i] - c).norm() + p.radius[i] <= 0.5 * d) keep.push_back(i);
+    keep = whole_bodies(p, scene.clumps, keep);  // a clump is kept whole or not at all
     if (keep.empty()) throw ConfigError("carve: no particle lies inside the disc");
     const size_t before = p.size();
-    p.permute(keep);
+    remove_particles(p, scene.clumps, keep);
     // Every stored contact refers to old particle indices: they start afresh, as after a rebuild from nothing.
     sim.contacts->load(ContactStateBlock{}, false);
     sim.contacts->load(ContactStateBlock{}, true);

@@ -54,9 +54,11 @@ class FlawCutter final : public Modifier {
       std::vector<uint32_t> keep;
       for (uint32_t i = 0; i < p.size(); ++i)
         if (f.distance_to_line(p.pos[i]) >= 0.5 * f.aperture) keep.push_back(i);
+      // A clump goes whole: a slot that reaches one of its members takes the body.
+      keep = whole_bodies(p, scene.clumps, keep);
       const size_t removed = p.size() - keep.size();
       if (removed == 0) block_.child("aperture").fail("flaw " + f.name + ": the slot holds no disc centre; widen the aperture");
-      p.permute(keep);
+      remove_particles(p, scene.clumps, keep);
       // Stored contacts refer to old particle indices; nothing is bonded yet, so they start afresh.
       sim.contacts->load(ContactStateBlock{}, false);
       sim.contacts->load(ContactStateBlock{}, true);

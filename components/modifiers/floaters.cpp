@@ -189,7 +189,8 @@ class Floaters final : public Modifier {
     const double tol = analysis::contact_tolerance(s_.gap);
     bool any = false;
     for (size_t i = 0; i < p.size(); ++i) {
-      if (counts[i] >= s_.min_contacts || p.fixed[i]) continue;
+      // A clump member is not moved alone: it would break its body (floaters are discs only).
+      if (counts[i] >= s_.min_contacts || p.fixed[i] || p.clump[i] >= 0) continue;
       // Neighbours within reach, from the current positions (earlier floaters of this round already moved).
       std::vector<Neighbour> nb;
       for (size_t j = 0; j < p.size(); ++j) {

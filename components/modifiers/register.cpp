@@ -12,6 +12,7 @@ void register_voronoi_grains(Catalog& c);
 void register_flaw(Catalog& c);
 void register_jaws(Catalog& c);
 void register_platens(Catalog& c);
+void register_clumps(Catalog& c);
 
 void register_modifiers(Catalog& c) {
   register_bond_installer(c);
@@ -23,6 +24,7 @@ void register_modifiers(Catalog& c) {
   register_flaw(c);
   register_jaws(c);
   register_platens(c);
+  register_clumps(c);
 }
 
 }  // namespace rockdem
