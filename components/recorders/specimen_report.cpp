@@ -37,6 +37,56 @@ Json spread_json(const analysis::Spread& s) {
   return {{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"stddev", s.stddev}};
 }
 
+struct BodyFigures {
+  size_t bodies = 0, floaters = 0;
+  double porosity = 0, coordination = 0, member_contacts_per_body_contact = 0;
+};
+
+BodyFigures body_figures(const Scene& scene, const Vec2& lo, const Vec2& hi, double gap, int min_contacts) {
+  BodyFigures b;
+  const Particles& p = scene.particles;
+  const Clumps& cl = scene.clumps;
+  if (cl.empty()) return b;
+  // Body k: clump k, or free disc i at index clumps + i.
+  auto body = [&](size_t i) { return p.clump[i] >= 0 ? size_t(p.clump[i]) : cl.size() + i; };
+  double solid = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.clump[i] < 0) solid += M_PI * p.radius[i] * p.radius[i], ++b.bodies;
+  for (size_t c = 0; c < cl.size(); ++c) {
+    std::vector<Circle> members;
+    for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k) members.push_back({p.pos[cl.members[k]], p.radius[cl.members[k]]});
+    solid += union_properties(members).area;
+    ++b.bodies;
+  }
+  b.porosity = 1 - solid / ((hi.x() - lo.x()) * (hi.y() - lo.y()));
+  std::vector<std::pair<size_t, size_t>> pairs;
+  std::vector<int> walls_of(cl.size() + p.size(), 0);
+  size_t member_contacts = 0;
+  for (const auto& c : analysis::find_contacts(p.pos, p.radius, scene.walls, gap)) {
+    if (c.j < 0) {
+      ++walls_of[body(c.i)];
+      continue;
+    }
+    const size_t a = body(c.i), d = body(size_t(c.j));
+    if (a == d) continue;  // members of one clump
+    pairs.push_back({std::min(a, d), std::max(a, d)});
+    ++member_contacts;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<int> count = walls_of;
+  for (const auto& [a, d] : pairs) ++count[a], ++count[d];
+  size_t wall_contacts = 0;
+  for (size_t k = 0; k < count.size(); ++k) {
+    wall_contacts += size_t(walls_of[k]);
+    const bool exists = k < cl.size() || p.clump[k - cl.size()] < 0;
+    if (exists && count[k] < min_contacts) ++b.floaters;
+  }
+  b.coordination = double(2 * pairs.size() + wall_contacts) / double(b.bodies);
+  b.member_contacts_per_body_contact = pairs.empty() ? 0 : double(member_contacts) / double(pairs.size());
+  return b;
+}
+
 class SpecimenReport final : public Recorder {
  public:
   explicit SpecimenReport(ReportSpec s) : s_(s) {}
@@ -75,8 +125,21 @@ class SpecimenReport final : public Recorder {
     const analysis::Homogeneity h = analysis::measure_homogeneity(in);
     const Measures m = measure(sim, StrainReference{});
 
+    // With clumps the disc figures above count a clump's overlapping members each and their mutual overlaps
+    // as contacts; the bodies' figures are these: porosity of the members' unions, contacts between distinct
+    // bodies (two clumps touching at several member pairs count once), floaters per body.
+    const BodyFigures bodies = body_figures(scene, in.lo, in.hi, s_.gap, s_.min_contacts);
+
     Json json;
     json["particles"] = p.size();
+    if (!scene.clumps.empty()) {
+      json["bodies"] = bodies.bodies;
+      json["clumps"] = scene.clumps.size();
+      json["body_porosity"] = bodies.porosity;
+      json["body_coordination"] = bodies.coordination;
+      json["body_floaters"] = bodies.floaters;
+      json["member_contacts_per_body_contact"] = bodies.member_contacts_per_body_contact;
+    }
     json["specimen_hash"] = state_hash(p);
     json["gap"] = s_.gap;
     json["min_contacts"] = s_.min_contacts;
@@ -136,13 +199,25 @@ class SpecimenReport final : public Recorder {
       for (int c = 0; c < h.grid_columns; ++c) md << " " << h.grid[size_t(r * h.grid_columns + c)].porosity << " |";
       md << "\n";
     }
+    if (!scene.clumps.empty())
+      md << "\n## Bodies\n\n" << bodies.bodies << " bodies (" << scene.clumps.size() << " rigid clumps of " << p.size()
+         << " member discs in all): porosity " << bodies.porosity << " (of the members' unions), coordination "
+         << bodies.coordination << " (contacts with other bodies and walls per body), floaters " << bodies.floaters
+         << " (bodies with fewer than " << s_.min_contacts << " such contacts), " << bodies.member_contacts_per_body_contact
+         << " member contacts per contact between two bodies. The tables above count member discs.\n";
     md << "\n![discs by contact count, porosity and coordination by layer](specimen.svg)\n";
     write_json(dir_ + "/specimen.json", json);
     write_whole(dir_ + "/specimen.md", md.str());
     write_whole(dir_ + "/specimen.svg", picture(p, in, h, lo, hi));
 
     std::ostringstream line;
-    line << std::setprecision(4) << "specimen_report: porosity " << h.whole.porosity << " (layers " << h.layer_porosity.min << "–"
+    line << std::setprecision(4);
+    if (!scene.clumps.empty())
+      line << "specimen_report: " << bodies.bodies << " bodies, porosity " << bodies.porosity << ", coordination "
+           << bodies.coordination << ", floaters " << bodies.floaters << " of " << bodies.bodies << " bodies; member discs: ";
+    else
+      line << "specimen_report: ";
+    line << "porosity " << h.whole.porosity << " (layers " << h.layer_porosity.min << "–"
          << h.layer_porosity.max << "), coordination " << h.whole.coordination << ", floaters " << h.floaters << " of " << p.size()
          << ", bonds per disc " << h.whole.bonds_per_disc << ", fabric anisotropy " << h.whole.fabric.anisotropy
          << ", locked-in stress σxx " << m.sxx << " σyy " << m.syy << " Pa";
