@@ -79,7 +79,8 @@ std::string grid(const std::string& kind, const Frame& f) {
       << "      <Geometry GeometryType=\"XY\">" << data_item(file, "discs/position", f.discs, 2, false) << "</Geometry>\n";
     attributes = {{"radius", 0, false},           {"velocity", 2, false},        {"angle", 0, false},
                   {"angular_velocity", 0, false}, {"stress_xx", 0, false},       {"stress_yy", 0, false},
-                  {"stress_xy", 0, false},        {"broken_fraction", 0, false}, {"bonds", 0, true}};
+                  {"stress_xy", 0, false},        {"broken_fraction", 0, false}, {"bonds", 0, true},
+                  {"clump", 0, false}};
     center = "Node";
   } else if (kind == "bonds") {
     o << "      <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << f.bonds << "\" NodesPerElement=\"2\">"
@@ -245,6 +246,9 @@ class Xdmf final : public Recorder {
       h.write("discs/stress_xy", sxy.data(), n);
       h.write("discs/broken_fraction", broken_fraction.data(), n);
       h.write("discs/bonds", bonds_of.data(), n);
+      // The rigid clump a disc is a member of (as a number, so ParaView colours by it), −1 for a free disc.
+      const std::vector<double> clump_of(p.clump.begin(), p.clump.end());
+      h.write("discs/clump", clump_of.data(), n);
       h.group("bonds");
       h.attr("bonds", "states", std::string("1 intact, 2 broken"));
       h.attr("bonds", "modes", "0 intact, " + break_mode_legend());

@@ -270,3 +270,66 @@ TEST_CASE("clumps: a bond between members of two clumps is the bond between two 
   CHECK(largest > 0);
   for (size_t k = 0; k < discs.size(); ++k) CHECK(clumps[k] == Approx(discs[k]).margin(1e-9 * largest));
 }
+
+namespace {
+
+// 40 × 50 two-disc clumps at random angles and speeds in a box, with friction: enough contacts for the
+// threaded pass (over 1,024 pairs).
+void fill_box(Simulation& sim) {
+  sim.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0.5}");
+  Particles& p = sim.scene.particles;
+  Random rng(5);
+  const double r = 1e-3;
+  for (int a = 0; a < 40; ++a)
+    for (int b = 0; b < 50; ++b) {
+      const Vec2 c(3.05e-3 * a + 3e-3, 3.05e-3 * b + 3e-3);
+      const double t = rng.uniform(0, 2 * pi);
+      const uint32_t k = uint32_t(p.size());
+      p.add(c - 0.5 * r * Vec2(std::cos(t), std::sin(t)), r);
+      p.add(c + 0.5 * r * Vec2(std::cos(t), std::sin(t)), r);
+      p.vel[k] = p.vel[k + 1] = Vec2(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
+    }
+  p.add(Vec2(0.1255, 0.08), 1.2e-3);  // a free disc among the clumps
+  assign_masses(p, Material{2650, MassModel::disc}, 1.0);
+  for (uint32_t k = 0; k + 1 < p.size(); k += 2) add_clump(p, sim.scene.clumps, {k, k + 1}, 2650, 1.0);
+  sim.scene.walls = make_box(0, 0.128, 0, 0.156, 0.02);
+  sim.scene.local_damping = 0.1;
+}
+
+}  // namespace
+
+TEST_CASE("clumps: the same bytes on one and two threads and across save and load", "[clumps]") {
+  auto run = [](int threads, int steps, Simulation& sim) {
+    sim.threads = threads;
+    for (int k = 0; k < steps; ++k) sim.step({});
+  };
+  Simulation one, two;
+  fill_box(one);
+  fill_box(two);
+  for (Simulation* s : {&one, &two}) {
+    s->prepare();
+    s->begin_phase();
+  }
+  run(1, 3000, one);
+  run(2, 3000, two);
+  CHECK(two.contacts->probe().pair_count() > 1024);
+  CHECK(state_hash(one.scene.particles) == state_hash(two.scene.particles));
+  CHECK(one.scene.clumps.angle == two.scene.clumps.angle);
+  // Saved, loaded into a fresh run and continued: the same as never stopping.
+  const std::string path = (std::filesystem::temp_directory_path() / "rockdem_clumps_state.h5").string();
+  save_state(path, one);
+  Simulation again;
+  again.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0.5}");
+  std::string note;
+  load_state(path, again, note);
+  again.scene.local_damping = 0.1;
+  again.prepare();
+  again.invalidate_neighbors();
+  REQUIRE(again.scene.clumps.size() == one.scene.clumps.size());
+  CHECK(again.scene.clumps.mass == one.scene.clumps.mass);
+  run(1, 2000, one);
+  run(2, 2000, again);
+  CHECK(state_hash(one.scene.particles) == state_hash(again.scene.particles));
+  CHECK(one.scene.clumps.omega == again.scene.clumps.omega);
+  std::filesystem::remove(path);
+}
