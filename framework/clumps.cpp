@@ -94,7 +94,8 @@ UnionProperties union_properties(const std::vector<Circle>& circles) {
   return u;
 }
 
-uint32_t add_clump(Particles& p, Clumps& cl, const std::vector<uint32_t>& members, double density, double thickness) {
+uint32_t add_clump(Particles& p, Clumps& cl, const std::vector<uint32_t>& members, double density, double thickness,
+                   double join_gap) {
   if (members.empty()) throw ConfigError("a clump needs at least one member disc");
   std::vector<Circle> circles;
   for (uint32_t i : members) {
@@ -110,13 +111,13 @@ uint32_t add_clump(Particles& p, Clumps& cl, const std::vector<uint32_t>& member
     const size_t a = todo.back();
     todo.pop_back();
     for (size_t b = 0; b < members.size(); ++b)
-      if (!reached[b] && (circles[a].centre - circles[b].centre).norm() <= circles[a].radius + circles[b].radius) {
+      if (!reached[b] && (circles[a].centre - circles[b].centre).norm() <= circles[a].radius + circles[b].radius + join_gap) {
         reached[b] = 1;
         todo.push_back(b);
       }
   }
   if (std::find(reached.begin(), reached.end(), 0) != reached.end())
-    throw ConfigError("a clump's members must overlap or touch so that they form one body");
+    throw ConfigError("a clump's members must overlap or touch (or lie within its join gap) so that they form one body");
   const UnionProperties u = union_properties(circles);
   const uint32_t c = uint32_t(cl.size());
   if (cl.first.empty()) cl.first.push_back(0);

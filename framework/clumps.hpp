@@ -46,8 +46,10 @@ struct Clumps {
 
 // Makes a clump of these particles at their present places. Its mass is density × thickness × the union's
 // area; its velocity the members' mean, its spin zero. Throws ConfigError if a particle is already a member,
-// or if the members do not form one connected union (a clump is one body).
-uint32_t add_clump(Particles& p, Clumps& cl, const std::vector<uint32_t>& members, double density, double thickness);
+// or if the members do not form one body: each must reach another across a gap of at most `join_gap` (0:
+// they overlap or touch; a rigid grain of discs cemented across gaps passes the largest gap it bridges).
+uint32_t add_clump(Particles& p, Clumps& cl, const std::vector<uint32_t>& members, double density, double thickness,
+                   double join_gap = 0);
 
 // Keeps the particles `keep` names (in that order, as Particles::permute) and renumbers the clumps; a clump
 // keeps all its members or none. Returns keep widened or narrowed to whole bodies: a clump loses all of its

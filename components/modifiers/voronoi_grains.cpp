@@ -46,8 +46,8 @@ int colour_grains(size_t grains, const std::vector<std::pair<int, int>>& touchin
 
 class VoronoiGrains final : public Modifier {
  public:
-  VoronoiGrains(double grain_size, std::vector<uint64_t> bits, std::string prefix, uint64_t seed)
-      : size_(grain_size), bits_(std::move(bits)), prefix_(std::move(prefix)), seed_(seed) {}
+  VoronoiGrains(double grain_size, std::vector<uint64_t> bits, std::string prefix, uint64_t seed, bool rigid)
+      : size_(grain_size), bits_(std::move(bits)), prefix_(std::move(prefix)), seed_(seed), rigid_(rigid) {}
 
   void apply(Simulation& sim) override {
     Particles& p = sim.scene.particles;
@@ -115,9 +115,32 @@ class VoronoiGrains final : public Modifier {
                      std::to_string(bits_.size()) + " are allowed (raise `colours`)");
     for (size_t i = 0; i < n; ++i) p.groups[i] |= bits_[size_t(colour[size_t(grain[i])])];
     ++sim.scene.groups_version;
+    size_t rigid = 0;
+    if (rigid_) {
+      // The rigid-grain model: each grain of two or more discs one clump, so that nothing breaks inside a grain
+      // and the bond installer finds only boundary contacts (pairs inside a clump are never candidates). A
+      // grain's discs need not touch: it is one body by construction, its mass their areas'.
+      if (!sim.scene.clumps.empty()) throw ConfigError("voronoi_grains: rigid grains need a specimen of free discs");
+      if (sim.contacts->bond_counts().intact > 0) throw ConfigError("voronoi_grains: rigid grains must be made before the bond_installer");
+      std::vector<std::vector<uint32_t>> members(cells);
+      for (size_t i = 0; i < n; ++i) members[size_t(grain[i])].push_back(uint32_t(i));
+      for (const auto& m : members) {
+        if (m.size() < 2) continue;
+        // The density the discs' own masses have, so that the grain weighs what its discs did.
+        double mass = 0, volume = 0;
+        for (uint32_t i : m) mass += p.mass[i], volume += M_PI * p.radius[i] * p.radius[i] * sim.scene.thickness;
+        add_clump(p, sim.scene.clumps, m, mass / volume, sim.scene.thickness, 1e300);
+        ++rigid;
+      }
+      sim.contacts->load(ContactStateBlock{}, false);
+      sim.contacts->load(ContactStateBlock{}, true);
+      sim.prepare();
+      sim.begin_phase();
+    }
     std::ostringstream os;
     os << "voronoi_grains: " << cells << " grains of mean size " << size_ << " m, " << used << " colours (" << prefix_
        << "_0…), " << boundary_contacts << " of " << contacts << " contacts on grain boundaries";
+    if (rigid_) os << "; " << rigid << " grains made rigid clumps";
     sim.log.line(os.str());
   }
   std::string describe() const override { return "voronoi grains"; }
@@ -127,6 +150,7 @@ class VoronoiGrains final : public Modifier {
   std::vector<uint64_t> bits_;
   std::string prefix_;
   uint64_t seed_;
+  bool rigid_;  // each grain a rigid clump
 };
 
 }  // namespace
@@ -136,6 +160,7 @@ void register_voronoi_grains(Catalog& c) {
   t.number("grain_size", units::length, "mean grain diameter d: one Voronoi seed per π·d²/4 of the specimen").above(0);
   t.string("prefix", "the groups are PREFIX_0 … PREFIX_{colours−1}, one per colour").def("grain");
   t.integer("colours", "groups made (the colouring must fit; planar maps need at most 6)").def(int64_t(6)).min(2).max(16);
+  t.boolean("rigid", "each grain one rigid clump of its discs (a rigid-grain model: bonds only on grain boundaries)").def(false);
   c.modifiers.add({"voronoi_grains", "groups discs into Voronoi grains, coloured so that a group block acts inside grains only", t,
                    [](const Params& p, const BuildContext& ctx) -> std::unique_ptr<Modifier> {
                      std::vector<uint64_t> bits;
@@ -145,7 +170,7 @@ void register_voronoi_grains(Catalog& c) {
                        ctx.groups_filled->push_back(name);
                        bits.push_back(ctx.group_bit(name, p.node("prefix")));
                      }
-                     return std::make_unique<VoronoiGrains>(p.num("grain_size"), bits, prefix, ctx.seed * 1000003ull + 41);
+                     return std::make_unique<VoronoiGrains>(p.num("grain_size"), bits, prefix, ctx.seed * 1000003ull + 41, p.flag("rigid"));
                    }});
 }
 
