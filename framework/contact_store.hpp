@@ -1,0 +1,114 @@
+#pragma once
+// Two pieces of the contact loop (contact_loop.hpp) that do not need its class: the merge that carries
+// contact state across neighbour-list rebuilds, and the critical time step of a scene with rigid clumps.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "framework/neighbor.hpp"
+#include "framework/scene.hpp"
+
+namespace rockdem {
+
+// Keeps the state of pairs present in both lists; pairs whose law still acts apart (bonds) are kept even
+// when they left the candidate list. Both lists are sorted, so one pass suffices.
+template <class Law>
+void merge_pairs(PairList& pairs, std::vector<typename Law::State>& state, const PairList& fresh) {
+  using State = typename Law::State;
+  PairList out;
+  std::vector<State> out_state;
+  out.first.reserve(fresh.size());
+  out.second.reserve(fresh.size());
+  out_state.reserve(fresh.size());
+  size_t a = 0, b = 0;
+  auto key = [](const PairList& l, size_t k) { return (uint64_t(l.first[k]) << 32) | l.second[k]; };
+  while (a < pairs.size() || b < fresh.size()) {
+    bool take_old = b == fresh.size() || (a < pairs.size() && key(pairs, a) < key(fresh, b));
+    bool take_new = a == pairs.size() || (b < fresh.size() && key(fresh, b) < key(pairs, a));
+    if (take_old) {
+      if (Law::acts_apart(state[a])) {
+        out.first.push_back(pairs.first[a]);
+        out.second.push_back(pairs.second[a]);
+        out_state.push_back(state[a]);
+      }
+      ++a;
+    } else if (take_new) {
+      out.first.push_back(fresh.first[b]);
+      out.second.push_back(fresh.second[b]);
+      out_state.push_back(State{});
+      ++b;
+    } else {
+      out.first.push_back(fresh.first[b]);
+      out.second.push_back(fresh.second[b]);
+      out_state.push_back(state[a]);
+      ++a;
+      ++b;
+    }
+  }
+  pairs = std::move(out);
+  state = std::move(out_state);
+}
+
+// With clumps, per body: a clump's translational stiffness is the sum over its members' contacts, its
+// rotational one Σ k·ℓ² + k_rot with ℓ the contact point's lever arm about the clump's centroid, against
+// the clump's own mass and inertia; free discs as ContactForces::critical_timestep counts them (the rotation of
+// free discs only when the law needs it). `params_of(c)` and `wall_params(w)` give each contact's parameters.
+template <class Law, class ParamsOf, class WallParamsOf>
+double clump_critical_timestep(const Scene& scene, const PairList& pairs, const PairList& wall_pairs, const typename Law::Params& law_params,
+                             bool rotation, ParamsOf params_of, WallParamsOf wall_params) {
+  const Particles& p = scene.particles;
+  const Clumps& cl = scene.clumps;
+  const size_t n = p.size();
+  std::vector<double> kt(n, 0.0), kr(n, 0.0);  // per free disc, or at the clump's first member
+  auto body = [&](uint32_t i) { return p.clump[i] < 0 ? i : cl.members[cl.first[size_t(p.clump[i])]]; };
+  auto add = [&](uint32_t i, const Vec2& point, double kn, double ks, double krot) {
+    const uint32_t b = body(i);
+    kt[b] += std::max(kn, ks);
+    if (p.clump[i] < 0) kr[b] += ks * p.radius[i] * p.radius[i] + krot;
+    else kr[b] += std::max(kn, ks) * (point - cl.pos[size_t(p.clump[i])]).squaredNorm() + krot;
+  };
+  for (size_t c = 0; c < pairs.size(); ++c) {
+    const uint32_t i = pairs.first[c], j = pairs.second[c];
+    const typename Law::Params& pc = params_of(c);
+    const double kn = Law::max_normal_stiffness(pc, p.radius[i], p.radius[j]);
+    const double ks = Law::max_shear_stiffness(pc, p.radius[i], p.radius[j]);
+    const double krot = Law::max_rotational_stiffness(pc, 2 * p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]));
+    const Vec2 d = p.pos[j] - p.pos[i];
+    const double len = d.norm();
+    const Vec2 point = len > 0 ? Vec2(p.pos[i] + p.radius[i] / len * d) : p.pos[i];
+    add(i, point, kn, ks, krot);
+    add(j, point, kn, ks, krot);
+  }
+  for (size_t c = 0; c < wall_pairs.size(); ++c) {
+    const uint32_t i = wall_pairs.second[c];
+    const typename Law::Params& pw = wall_params(wall_pairs.first[c]);
+    const Vec2 point = closest_on_wall(scene.walls[wall_pairs.first[c]], p.pos[i]);
+    add(i, point, Law::max_normal_stiffness(pw, p.radius[i], 0), Law::max_shear_stiffness(pw, p.radius[i], 0),
+        Law::max_rotational_stiffness(pw, p.radius[i]));
+  }
+  double best = 1e300;
+  for (size_t i = 0; i < n; ++i) {
+    const double k_one = Law::max_normal_stiffness(law_params, p.radius[i], p.radius[i]);
+    if (p.clump[i] < 0) {
+      const double k = std::max(kt[i], k_one);
+      best = std::min(best, std::sqrt(p.mass[i] / k));
+      if (rotation && kr[i] > 0) best = std::min(best, std::sqrt(p.inertia[i] / kr[i]));
+    } else if (body(i) == i) {
+      // A clump with no neighbour yet will meet one at its reach.
+      const size_t c = size_t(p.clump[i]);
+      double reach = 0;
+      for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k)
+        reach = std::max(reach, cl.offset[k].norm() + p.radius[cl.members[k]]);
+      // Translation and rotation are coupled through the lever arms (a contact off the centroid line moves
+      // both): a single contact at lever a has ω² = k/M + k·a²/I, and the sum bounds the highest
+      // frequency of many, so the step uses it rather than the smaller of the two alone.
+      const double k = std::max(kt[i], k_one);
+      const double w2 = k / cl.mass[c] + std::max(kr[i], k_one * reach * reach) / cl.inertia[c];
+      best = std::min(best, 1 / std::sqrt(w2));
+    }
+  }
+  return best;
+}
+
+}  // namespace rockdem
