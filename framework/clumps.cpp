@@ -40,6 +40,22 @@ void add_arc(const Vec2& c, double r, double t0, double t1, double out[4]) {
   }
 }
 
+// The rotation (cos θ, sin θ) turned by a further `turn`: for the small turns of a step by the series of
+// cos and sin to the term that is below round-off there (|turn| < 0.01: the next term is under 2e-15), then
+// brought back to unit length, so that no sine or cosine is evaluated per clump and step.
+inline Vec2 compose(const Vec2& q, double turn) {
+  double c, s;
+  if (std::abs(turn) < 0.01) {
+    const double t2 = turn * turn;
+    c = 1 - t2 * (0.5 - t2 * (1.0 / 24 - t2 / 720));
+    s = turn * (1 - t2 * (1.0 / 6 - t2 * (1.0 / 120 - t2 / 5040)));
+  } else {
+    c = std::cos(turn), s = std::sin(turn);
+  }
+  Vec2 r(q.x() * c - q.y() * s, q.y() * c + q.x() * s);
+  return r * (0.5 * (3 - r.squaredNorm()));  // one Newton step towards |r| = 1
+}
+
 }  // namespace
 
 UnionProperties union_properties(const std::vector<Circle>& circles) {
@@ -134,6 +150,7 @@ uint32_t add_clump(Particles& p, Clumps& cl, const std::vector<uint32_t>& member
   cl.vel.push_back(v / double(members.size()));
   cl.force.push_back(Vec2::Zero());
   cl.angle.push_back(0);
+  cl.rotation.push_back(Vec2(1, 0));
   cl.omega.push_back(0);
   cl.torque.push_back(0);
   cl.mass.push_back(density * thickness * u.area);
@@ -178,6 +195,7 @@ void remove_particles(Particles& p, Clumps& cl, const std::vector<uint32_t>& kee
     out.vel.push_back(cl.vel[c]);
     out.force.push_back(cl.force[c]);
     out.angle.push_back(cl.angle[c]);
+    out.rotation.push_back(cl.rotation[c]);
     out.omega.push_back(cl.omega[c]);
     out.torque.push_back(cl.torque[c]);
     out.mass.push_back(cl.mass[c]);
@@ -187,11 +205,23 @@ void remove_particles(Particles& p, Clumps& cl, const std::vector<uint32_t>& kee
   for (int32_t& c : p.clump)
     if (c >= 0) c = new_clump[size_t(c)];
   cl = std::move(out);
+  cl.refresh(p);
+}
+
+void Clumps::refresh(const Particles& p) {
+  inv_mass.resize(size());
+  inv_inertia.resize(size());
+  reach.assign(size(), 0.0);
+  for (size_t c = 0; c < size(); ++c) {
+    inv_mass[c] = 1.0 / mass[c];
+    inv_inertia[c] = 1.0 / inertia[c];
+    for (uint32_t k = first[c]; k < first[c + 1]; ++k) reach[c] = std::max(reach[c], offset[k].norm() + p.radius[members[k]]);
+  }
 }
 
 void place_members(Particles& p, const Clumps& cl) {
   for (size_t c = 0; c < cl.size(); ++c) {
-    const double cs = std::cos(cl.angle[c]), sn = std::sin(cl.angle[c]);
+    const double cs = cl.rotation[c].x(), sn = cl.rotation[c].y();
     for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k) {
       const uint32_t i = cl.members[k];
       const Vec2 d(cs * cl.offset[k].x() - sn * cl.offset[k].y(), sn * cl.offset[k].x() + cs * cl.offset[k].y());
@@ -207,6 +237,7 @@ MotionStats integrate_clumps(Particles& p, Clumps& cl, double dt, double alpha, 
   double max_disp2 = 0, max_step2 = 0;
   long not_finite = 0;
   const long n = long(cl.size());
+  if (cl.inv_mass.size() != cl.size()) cl.refresh(p);
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_disp2, max_step2) reduction(+ : not_finite) if (threads > 1)
   for (long c = 0; c < n; ++c) {
     const uint32_t k0 = cl.first[size_t(c)], k1 = cl.first[size_t(c) + 1];
@@ -231,7 +262,7 @@ MotionStats integrate_clumps(Particles& p, Clumps& cl, double dt, double alpha, 
     cl.force[size_t(c)] = f;
     cl.torque[size_t(c)] = t;
     cl.fixed[size_t(c)] = fixed;
-    const double inv_m = 1.0 / cl.mass[size_t(c)], inv_i = 1.0 / cl.inertia[size_t(c)];
+    const double inv_m = cl.inv_mass[size_t(c)], inv_i = cl.inv_inertia[size_t(c)];
     Vec2 v = cl.vel[size_t(c)];
     v.x() = fixed & fix_x ? imposed.x() : v.x() + damped(f.x(), v.x(), alpha) * inv_m * dt;
     v.y() = fixed & fix_y ? imposed.y() : v.y() + damped(f.y(), v.y(), alpha) * inv_m * dt;
@@ -241,10 +272,12 @@ MotionStats integrate_clumps(Particles& p, Clumps& cl, double dt, double alpha, 
     cl.omega[size_t(c)] = w;
     const Vec2 xn = x + v * dt;
     cl.pos[size_t(c)] = xn;
-    const double a = cl.angle[size_t(c)] + w * dt;
+    const double turn = w * dt;
+    const double a = cl.angle[size_t(c)] + turn;
     cl.angle[size_t(c)] = a;
-    const double cs = std::cos(a), sn = std::sin(a);
-    double reach2 = 0;
+    const Vec2 q = compose(cl.rotation[size_t(c)], turn);
+    cl.rotation[size_t(c)] = q;
+    const double cs = q.x(), sn = q.y();
     for (uint32_t k = k0; k < k1; ++k) {
       const uint32_t i = cl.members[k];
       const Vec2 d(cs * cl.offset[k].x() - sn * cl.offset[k].y(), sn * cl.offset[k].x() + cs * cl.offset[k].y());
@@ -252,11 +285,10 @@ MotionStats integrate_clumps(Particles& p, Clumps& cl, double dt, double alpha, 
       p.vel[i] = v + w * perp(d);
       p.omega[i] = w;
       p.angle[i] = a + cl.angle_offset[k];
-      reach2 = std::max(reach2, d.squaredNorm());
       max_disp2 = std::max(max_disp2, (p.pos[i] - ref[i]).squaredNorm());
     }
     // No member moves further in a step than the centroid's step plus the rotation's arc at its reach.
-    const double step = (v.norm() + std::abs(w) * std::sqrt(reach2)) * dt;
+    const double step = (v.norm() + std::abs(w) * cl.reach[size_t(c)]) * dt;
     max_step2 = std::max(max_step2, step * step);
     not_finite += !std::isfinite(step);
   }

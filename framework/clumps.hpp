@@ -30,6 +30,7 @@ struct Clumps {
   // One entry per clump.
   std::vector<Vec2> pos, vel, force;          // centroid, its velocity, the force summed over the members
   std::vector<double> angle, omega, torque;   // rotation, its rate, the torque about the centroid
+  std::vector<Vec2> rotation;                 // (cos θ, sin θ), kept by composition, not recomputed from θ
   std::vector<double> mass, inertia;
   std::vector<uint8_t> fixed;                 // FixedDof bits held by any member (set by controllers)
   std::vector<uint32_t> first;                // members of clump c: members[first[c] .. first[c + 1])
@@ -37,6 +38,11 @@ struct Clumps {
   std::vector<uint32_t> members;
   std::vector<Vec2> offset;          // the member's centre in the clump's frame (at angle 0)
   std::vector<double> angle_offset;  // the member's angle minus the clump's
+
+  // Derived, for the step: 1/M, 1/I and the reach (the largest |offset| + radius of a member). Simulation::
+  // prepare refreshes them; so must whoever changes masses or offsets.
+  std::vector<double> inv_mass, inv_inertia, reach;
+  void refresh(const Particles& p);
 
   size_t size() const { return pos.size(); }
   bool empty() const { return pos.empty(); }

@@ -51,6 +51,12 @@ class ContactForces final : public ContactModel, public ContactProbe {
     pair_sets_version_ = ~uint64_t(0);
   }
 
+  void set_grain_params(const rockdem::Params& block, double thickness) override {
+    param_sets_.push_back(Law::parse(block, thickness));
+    pair_rules_.push_back({0, {}, true});
+    pair_sets_version_ = ~uint64_t(0);
+  }
+
   void set_wall_params(const std::vector<std::string>& walls, const rockdem::Params& block, double thickness) override {
     wall_overrides_.push_back({walls, Law::parse(block, thickness)});
     pw_of_wall_.clear();
@@ -178,7 +184,8 @@ class ContactForces final : public ContactModel, public ContactProbe {
   }
 
   // Parameters of particle–particle contact c: the law's, or a rule's (last wins): a group's when both
-  // particles are in it, a closed flaw's when the line between the centres crosses it.
+  // particles are in it, a grain block's when both are in one grain, a closed flaw's when the line between the
+  // centres crosses it.
   const typename Law::Params& params_of(size_t c) const {
     return pair_rules_.empty() ? pp_ : (pair_set_[c] ? param_sets_[pair_set_[c] - 1] : pp_);
   }
@@ -194,7 +201,10 @@ class ContactForces final : public ContactModel, public ContactProbe {
       const uint32_t i = pairs_.first[c], j = pairs_.second[c];
       for (size_t g = 0; g < pair_rules_.size(); ++g) {
         const PairRule& r = pair_rules_[g];
-        bool applies = r.mask && (p.groups[i] & r.mask) && (p.groups[j] & r.mask);
+        // Both discs in the same one of the rule's groups (not each in some group of the list: colour groups
+        // cover every disc, so that reading would take in every contact).
+        bool applies = (p.groups[i] & p.groups[j] & r.mask) != 0;
+        applies = applies || (r.same_grain && p.grain[i] >= 0 && p.grain[i] == p.grain[j]);
         for (const Flaw* f : flaws_of[g]) applies = applies || f->crosses(p.pos[i], p.pos[j]);
         if (applies) pair_set_[c] = uint8_t(g + 1);
       }
@@ -398,6 +408,12 @@ class ContactForces final : public ContactModel, public ContactProbe {
     return Law::max_normal_stiffness(pp_, scene.particles.radius[pairs_.first[c]], scene.particles.radius[pairs_.second[c]]);
   }
 
+  int pair_parameter_set(const Scene& scene, size_t c) const override {
+    if (pair_rules_.empty()) return 0;
+    if (pair_sets_version_ != scene.groups_version) assign_pair_sets(scene);
+    return pair_set_[c];
+  }
+
   ContactStateBlock save(bool walls) const override {
     ContactStateBlock b;
     b.law = Law::name();
@@ -445,8 +461,9 @@ class ContactForces final : public ContactModel, public ContactProbe {
   mutable std::vector<typename Law::Params> pw_of_wall_;  // a cache of wall_overrides_ by wall index
   std::vector<typename Law::Params> param_sets_;         // group overrides, in order
   struct PairRule {
-    uint64_t mask;                    // both particles in one of these groups, or
-    std::vector<std::string> flaws;   // the pair lies across one of these closed flaws
+    uint64_t mask;                    // both particles in the same one of these groups, or
+    std::vector<std::string> flaws;   // the pair lies across one of these closed flaws, or
+    bool same_grain = false;          // both particles in one Voronoi grain
   };
   std::vector<PairRule> pair_rules_;
   mutable std::vector<uint8_t> pair_set_;                // per pair: 0 the law's, k the k-th rule's

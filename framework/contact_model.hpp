@@ -103,6 +103,8 @@ class ContactProbe {
   virtual int pair_status(size_t c) const = 0;
   virtual std::pair<uint32_t, uint32_t> pair_particles(size_t c) const = 0;
   virtual double pair_normal_stiffness(const Scene& scene, size_t c) const = 0;
+  // Which parameters contact c uses: 0 the law's, k the k-th group_contact_law block's.
+  virtual int pair_parameter_set(const Scene& scene, size_t c) const = 0;
 };
 
 class ContactModel {
@@ -142,6 +144,8 @@ class ContactModel {
   virtual void set_wall_params(const std::vector<std::string>& walls, const Params& block, double thickness) = 0;
   // Parameters for particle–particle contacts whose two particles are both in one of the groups of `mask`.
   virtual void set_group_params(uint64_t mask, const Params& block, double thickness) = 0;
+  // Contacts between two discs of one Voronoi grain (by grain id, Particles::grain).
+  virtual void set_grain_params(const Params& block, double thickness) = 0;
   // Parameters for the particle–particle contacts that lie across one of the named closed flaws.
   virtual void set_flaw_params(const std::vector<std::string>& flaws, const Params& block, double thickness) = 0;
 

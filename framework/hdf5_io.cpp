@@ -1,5 +1,7 @@
 #include "framework/hdf5_io.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -84,6 +86,8 @@ void save_state(const std::string& path, const Simulation& sim, const std::map<s
     f.write("particles/material", p.material.data(), n);
     f.write("particles/groups", p.groups.data(), n);
     f.write("particles/fixed", p.fixed.data(), n);
+    if (std::any_of(p.grain.begin(), p.grain.end(), [](int32_t g) { return g >= 0; }))
+      f.write("particles/grain", p.grain.data(), n);  // voronoi_grains' grain of each disc, -1 for none
     if (!s.clumps.empty()) {
       // Clumps: particles/clump names each member's clump (-1: a body of its own); clumps/ holds the bodies'
       // state, one row per clump, and their members in clump order (members of clump c: rows first[c] ..
@@ -96,6 +100,7 @@ void save_state(const std::string& path, const Simulation& sim, const std::map<s
       f.write("clumps/velocity", cl.vel.data()->data(), nc, 2);
       f.write("clumps/force", cl.force.data()->data(), nc, 2);
       f.write("clumps/angle", cl.angle.data(), nc);
+      f.write("clumps/rotation", cl.rotation.data()->data(), nc, 2);
       f.write("clumps/angular_velocity", cl.omega.data(), nc);
       f.write("clumps/torque", cl.torque.data(), nc);
       f.write("clumps/mass", cl.mass.data(), nc);
@@ -221,6 +226,7 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
     scalars("particles/material", p.material);
     scalars("particles/groups", p.groups);
     scalars("particles/fixed", p.fixed);
+    if (f.exists("particles/grain")) scalars("particles/grain", p.grain);
     s.clumps.clear();
     if (f.exists("clumps")) {
       scalars("particles/clump", p.clump);
@@ -250,6 +256,7 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
       cl.vel = to_vec2(rows("clumps/velocity", nc, 2));
       cl.force = to_vec2(rows("clumps/force", nc, 2));
       cl.angle = rows("clumps/angle", nc, 1);
+      cl.rotation = to_vec2(rows("clumps/rotation", nc, 2));
       cl.omega = rows("clumps/angular_velocity", nc, 1);
       cl.torque = rows("clumps/torque", nc, 1);
       cl.mass = rows("clumps/mass", nc, 1);

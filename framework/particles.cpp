@@ -18,7 +18,7 @@ void Particles::permute(const std::vector<uint32_t>& order) {
   apply(angle, order); apply(omega, order); apply(torque, order);
   apply(radius, order); apply(mass, order); apply(inertia, order);
   apply(inv_mass, order); apply(inv_inertia, order);
-  apply(material, order); apply(groups, order); apply(fixed, order); apply(clump, order);
+  apply(material, order); apply(groups, order); apply(fixed, order); apply(clump, order); apply(grain, order);
 }
 
 std::string state_hash(const Particles& p) {

@@ -19,8 +19,9 @@ struct Particles {
   std::vector<uint64_t> groups;  // bit g set: member of named group g
   std::vector<uint8_t> fixed;    // FixedDof bits: that velocity is imposed, not integrated
   std::vector<int32_t> clump;    // the rigid clump the disc is a member of (framework/clumps.hpp), or -1
+  std::vector<int32_t> grain;    // the Voronoi grain voronoi_grains put the disc in, or -1
   // Bytes a disc takes in these arrays (what the step loop streams per disc, at most).
-  static constexpr size_t bytes_per_disc = 3 * sizeof(Vec2) + 8 * sizeof(double) + sizeof(uint32_t) + sizeof(uint64_t) + sizeof(uint8_t) + sizeof(int32_t);
+  static constexpr size_t bytes_per_disc = 3 * sizeof(Vec2) + 8 * sizeof(double) + sizeof(uint32_t) + sizeof(uint64_t) + sizeof(uint8_t) + 2 * sizeof(int32_t);
 
   size_t size() const { return pos.size(); }
 
@@ -33,6 +34,7 @@ struct Particles {
     groups.resize(n, 0);
     fixed.resize(n, 0);
     clump.resize(n, -1);
+    grain.resize(n, -1);
   }
 
   void add(const Vec2& p, double r) {

@@ -106,9 +106,15 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
     ParamTable t = inheriting(law_node);
     t.string_list("groups", "the groups (both particles in one of them)").optional();
     t.string_list("flaws", "the closed flaws (the contacts across one of them)").optional();
+    t.choice("within", {"grain"}, "`grain`: the contacts between two discs of one Voronoi grain of voronoi_grains").optional();
     for (size_t k = 0; k < gl.size(); ++k) {
       Params block = t.read(gl.at(k));
-      if (block.has("groups") == block.has("flaws")) block.block().fail("give either groups or flaws");
+      if (int(block.has("groups")) + int(block.has("flaws")) + int(block.has("within")) != 1)
+        block.block().fail("give one of groups, flaws or within");
+      if (block.has("within")) {
+        sim->contacts->set_grain_params(block, sc.ctx_.thickness);
+        continue;
+      }
       for (Violation& v : check_admissible(law.info, block, sc.ctx_.thickness, "group_contact_law[" + std::to_string(k) + "]"))
         inadmissible.push_back(std::move(v));
       if (block.has("flaws")) {

@@ -36,6 +36,7 @@ void Simulation::prepare() {
   rotation = contacts->needs_rotation();
   if (!scene.clumps.empty()) {
     place_members(p, scene.clumps);
+    scene.clumps.refresh(p);
     // What a law reads of a member's mass (a dashpot's effective mass) is its body's.
     const Clumps& cl = scene.clumps;
     for (size_t c = 0; c < cl.size(); ++c)

@@ -115,6 +115,7 @@ class ClumpGenesis final : public Modifier {
         grow = std::max(grow, cl.offset[k].norm() + p.radius[i] - before);
       }
       sim.neighbors.note_radius_growth(grow);
+      cl.refresh(p);  // the reach grew
       // Growing clumps meet more neighbours, each a stiffness the step must allow for: the step is made
       // again from the contacts of the moment, never larger than before.
       if (step % 100 == 0 && sim.fixed_dt == 0) scene.dt = std::min(scene.dt, sim.dt_safety * sim.contacts->critical_timestep(scene));

@@ -2,11 +2,12 @@
 // specimen (a grain-based model in the sense of Potyondy 2010). A disc belongs to the cell of the seed nearest
 // its centre, which is exactly the Voronoi cell containing the centre, so no tessellation is built.
 //
-// So that `group_contact_law` can give the bonds inside grains their own parameters, the grains are coloured
-// (Boost.Graph's greedy colouring, largest degree first) so that no two grains in contact share a colour;
-// every colour is a group `PREFIX_0`, `PREFIX_1`, …. A pair of discs in contact with the same colour is then
-// inside one grain, and a group block listing every colour applies to intra-grain contacts only; the law
-// under test acts on the grain boundaries.
+// Each disc's grain id goes to Particles::grain, and a `group_contact_law` block with `within: grain` gives the
+// contacts between two discs of one grain their own parameters; the law under test acts on the grain
+// boundaries. The grains are also coloured (Boost.Graph's greedy colouring, largest degree first) so that no two
+// grains in contact share a colour, every colour a group `PREFIX_0`, `PREFIX_1`, … for pictures and filters;
+// colours do not tell grains apart for a rule (two grains of one colour can touch across a gap wider than the
+// contact tolerance the colouring used), grain ids do.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -113,7 +114,10 @@ class VoronoiGrains final : public Modifier {
     if (used > int(bits_.size()))
       throw SimulationError("voronoi_grains: the grains need " + std::to_string(used) + " colours and only " +
                      std::to_string(bits_.size()) + " are allowed (raise `colours`)");
-    for (size_t i = 0; i < n; ++i) p.groups[i] |= bits_[size_t(colour[size_t(grain[i])])];
+    for (size_t i = 0; i < n; ++i) {
+      p.groups[i] |= bits_[size_t(colour[size_t(grain[i])])];
+      p.grain[i] = grain[i];
+    }
     ++sim.scene.groups_version;
     size_t rigid = 0;
     if (rigid_) {

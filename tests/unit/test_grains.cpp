@@ -88,3 +88,39 @@ TEST_CASE("grains: a law's unbonded_fraction leaves that share of the touching p
   CHECK(std::abs(made - 0.7 * pairs) < 4 * sd);
   CHECK(pairs > 4000);
 }
+
+TEST_CASE("grains: a within-grain block acts on the contacts inside one grain and leaves every boundary alone", "[grains]") {
+  // The block is keyed on grain ids, and a colour block on the same colour: neither reaches a contact between
+  // two grains (the defect of listing every colour, which every disc is in, was that it reached all of them).
+  for (const char* rule : {"{within: grain, tensile_strength: 2 MPa}", "{groups: [grain_0, grain_1, grain_2, grain_3, grain_4, grain_5], tensile_strength: 2 MPa}"}) {
+    Scenario sc = Scenario::build(test::yaml(std::string(R"(
+contact_law: {name: jiang_bond, kn: 1.0e7, tensile_strength: 1 MPa, compressive_strength: 40 MPa, shear_strength: 1 MPa}
+group_contact_law: [)") + rule + R"(]
+specimen: {packer: hex_lattice, columns: 40, rows: 40, radius: 1 mm}
+phases:
+  - name: bond
+    modifiers:
+      - {kind: voronoi_grains, grain_size: 10 mm}
+      - {kind: bond_installer}
+    stop: {steps: 1}
+)"));
+    RunOptions opt;
+    opt.quiet = true;
+    sc.run(opt);
+    const Simulation& sim = sc.simulation();
+    const Particles& p = sim.scene.particles;
+    const ContactProbe& probe = sim.contacts->probe();
+    size_t inside = 0, boundary = 0;
+    for (size_t c = 0; c < probe.pair_count(); ++c) {
+      const auto [i, j] = probe.pair_particles(c);
+      if ((p.pos[j] - p.pos[i]).norm() > p.radius[i] + p.radius[j] + 1e-9) continue;  // not touching
+      REQUIRE(p.grain[i] >= 0);
+      const bool same = p.grain[i] == p.grain[j];
+      INFO(rule << ": contact " << i << "–" << j << ", grains " << p.grain[i] << " and " << p.grain[j]);
+      CHECK(probe.pair_parameter_set(sim.scene, c) == (same ? 1 : 0));
+      (same ? inside : boundary) += 1;
+    }
+    CHECK(inside > 0);
+    CHECK(boundary > 0);
+  }
+}

@@ -18,6 +18,6 @@ contact_law:
   strength_scatter: normal
   scatter_cv: 0.2
 group_contact_law:
-  # Both discs in one grain: the same colour (voronoi_grains colours neighbouring grains apart).
-  - groups: [grain_0, grain_1, grain_2, grain_3, grain_4, grain_5]
+  # Both discs in one grain, by voronoi_grains' grain ids.
+  - within: grain
     tensile_strength: 90 MPa      # σ_t of a bond inside a grain
