@@ -256,7 +256,12 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
       cl.vel = to_vec2(rows("clumps/velocity", nc, 2));
       cl.force = to_vec2(rows("clumps/force", nc, 2));
       cl.angle = rows("clumps/angle", nc, 1);
-      cl.rotation = to_vec2(rows("clumps/rotation", nc, 2));
+      if (f.exists("clumps/rotation")) {
+        cl.rotation = to_vec2(rows("clumps/rotation", nc, 2));
+      } else {  // written before the rotation was kept apart from the angle
+        cl.rotation.resize(nc);
+        for (size_t c = 0; c < nc; ++c) cl.rotation[c] = Vec2(std::cos(cl.angle[c]), std::sin(cl.angle[c]));
+      }
       cl.omega = rows("clumps/angular_velocity", nc, 1);
       cl.torque = rows("clumps/torque", nc, 1);
       cl.mass = rows("clumps/mass", nc, 1);

@@ -13,8 +13,9 @@ vars:
   bond_gap: 0.01 mm
   members: 2
   aspect_ratio: 1.5
+  discs_from: specimen.yaml   # the disc specimen whose discs become clumps (specimen_disc.yaml: the square one)
 contact_law: {name: linear, modulus: 60 GPa, stiffness_ratio: 2.5, friction: 0.1}
-specimen: {packer: load, scenario: specimen.yaml, vars: {r_min: $r_min, r_max: $r_max}}
+specimen: {packer: load, scenario: $discs_from, vars: {r_min: $r_min, r_max: $r_max}}
 recorders:
   - {kind: series, every: 1000}
   - {kind: specimen_report, gap: $bond_gap}
