@@ -58,12 +58,15 @@ double circle_mean_stress(const Simulation& sim, const Circle& c) {
 
 CircleStressOutcome hold_circle_stress(Simulation& sim, const Circle& c, const CircleStressSpec& spec) {
   Particles& p = sim.scene.particles;
+  Clumps& cl = sim.scene.clumps;
   const std::vector<double> base = p.radius;
+  const std::vector<Vec2> base_offset = cl.offset;  // a clump grows as a whole: its members' places too
   CircleStressOutcome out;
   out.stress = circle_mean_stress(sim, c);
   while (out.steps < spec.max_steps) {
     const double k = sensitivity(sim, c);
     const double change = k > 0 ? spec.gain * (spec.stress - out.stress) / k : max_round_change;
+    const double previous = out.scale;
     out.scale *= 1 + std::clamp(change, -max_round_change, max_round_change);
     double grow = 0;
     for (size_t i = 0; i < p.size(); ++i) {
@@ -71,6 +74,12 @@ CircleStressOutcome hold_circle_stress(Simulation& sim, const Circle& c, const C
       grow = std::max(grow, r - p.radius[i]);
       p.radius[i] = r;
     }
+    // A member's surface moves by its radius's change and its centre's, the offset scaled with it.
+    for (size_t k = 0; k < cl.offset.size(); ++k) {
+      cl.offset[k] = base_offset[k] * out.scale;
+      grow = std::max(grow, (base_offset[k].norm() + base[cl.members[k]]) * (out.scale - previous));
+    }
+    if (!cl.empty()) cl.refresh(p);
     sim.neighbors.note_radius_growth(grow);
     ++out.rounds;
     for (int64_t cycled = 0; out.steps < spec.max_steps && cycled < round_steps;) {

@@ -2,13 +2,16 @@
 // rigid clump of the same area built from a template (`members` equal discs on a line, overlapping, the
 // clump `aspect_ratio` times as long as it is wide), centred where the disc was and turned at random. A clump of
 // the disc's area reaches beyond the disc, so the clumps are placed inscribed in their discs first and grown to
-// full size over `growth_steps` (as radius expansion grows discs); the phase's controllers (servo walls at the
-// installation stress) then bring the specimen to rest. Clump before the bond installer.
+// full size over `growth_steps` (as radius expansion grows discs), against servo walls at `stress` or, inside a
+// circle of arcs, with the arcs still and then scaled together to that stress; the phase's controllers then
+// bring the specimen to rest. Clump before the bond installer.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
+#include "components/circle_stress.hpp"
 #include "components/packers/placement.hpp"
 #include "framework/errors.hpp"
 #include "framework/measure.hpp"
@@ -40,8 +43,8 @@ std::vector<Circle> line_template(int members, double aspect_ratio) {
 
 class ClumpGenesis final : public Modifier {
  public:
-  ClumpGenesis(ClumpSpec s, double density, uint64_t seed, ConfigNode block, std::unique_ptr<Controller> servo)
-      : s_(s), density_(density), seed_(seed), block_(std::move(block)), servo_(std::move(servo)) {}
+  ClumpGenesis(ClumpSpec s, double density, uint64_t seed, ConfigNode block, std::unique_ptr<Controller> servo, double stress)
+      : s_(s), density_(density), seed_(seed), block_(std::move(block)), servo_(std::move(servo)), stress_(stress) {}
 
   void apply(Simulation& sim) override {
     Scene& scene = sim.scene;
@@ -96,9 +99,11 @@ class ClumpGenesis final : public Modifier {
 
     const double saved_damping = scene.local_damping;
     scene.local_damping = s_.growth_damping;
-    // The walls hold the stress while the clumps grow (as in radius expansion), or stand still.
+    // The walls hold the stress while the clumps grow (as in radius expansion), or stand still: always inside a
+    // circle of arcs, which cannot hold a stress by moving (the clumps are scaled together after, below).
+    const std::optional<Circle> circle = closed_circle(scene.walls);
     std::vector<Controller*> controllers;
-    if (servo_) {
+    if (servo_ && !circle) {
       servo_->begin(scene);
       controllers.push_back(servo_.get());
     } else {
@@ -121,8 +126,18 @@ class ClumpGenesis final : public Modifier {
       if (step % 100 == 0 && sim.fixed_dt == 0) scene.dt = std::min(scene.dt, sim.dt_safety * sim.contacts->critical_timestep(scene));
       sim.step(controllers);
     }
-    if (servo_) servo_->end(scene);
+    if (servo_ && !circle) servo_->end(scene);
     for (Wall& w : scene.walls) w.velocity.setZero();
+    std::ostringstream held;
+    if (servo_ && circle) {
+      // As circle_expansion installs its stress: every clump scaled by one factor until the mean stress inside
+      // the circle is the target at rest; masses follow the area.
+      const CircleStressOutcome out = hold_circle_stress(sim, *circle, {stress_, 1e-4, 0.01, 1.0, 1000000});
+      for (size_t c = 0; c < cl.size(); ++c) cl.mass[c] *= out.scale * out.scale, cl.inertia[c] *= std::pow(out.scale, 4);
+      for (uint32_t i : cl.members) p.mass[i] *= out.scale * out.scale, p.inertia[i] *= std::pow(out.scale, 4);
+      held << "; inside the circle, scaled by " << out.scale << " to " << out.stress << " Pa in " << out.rounds << " rounds ("
+           << (out.settled ? "at rest" : "not at rest at max_steps") << ")";
+    }
     scene.local_damping = saved_damping;
     place_members(p, cl);
     sim.prepare();
@@ -133,7 +148,7 @@ class ClumpGenesis final : public Modifier {
     os.precision(4);
     os << "clumps: " << cl.size() << " clumps of " << s_.members << " discs (aspect ratio " << s_.aspect_ratio
        << ", each the area of the disc it replaced) grown over " << s_.growth_steps << " steps; largest overlap "
-       << m.max_overlap_ratio << " of a radius, unbalanced force ratio " << m.unbalanced_ratio;
+       << m.max_overlap_ratio << " of a radius, unbalanced force ratio " << m.unbalanced_ratio << held.str();
     sim.log.line(os.str());
   }
   std::string describe() const override { return "clumps from a template"; }
@@ -144,6 +159,7 @@ class ClumpGenesis final : public Modifier {
   uint64_t seed_;
   ConfigNode block_;
   std::unique_ptr<Controller> servo_;
+  double stress_;
 };
 
 }  // namespace
@@ -154,7 +170,7 @@ void register_clumps(Catalog& c) {
   t.number("aspect_ratio", units::none, "the clump's length over its width (1: a disc; below `members`: members overlap)").def(1.5).min(1);
   t.integer("growth_steps", "steps over which the clumps grow from inscribed in their discs to the discs' area").def(int64_t(20000)).min(1);
   t.number("growth_damping", units::none, "local damping while they grow").def(0.7).min(0).below(1);
-  t.number("stress", units::stress, "isotropic stress the walls left, right, bottom and top hold while the clumps grow (absent: the walls stand still)").optional().above(0);
+  t.number("stress", units::stress, "isotropic stress the walls left, right, bottom and top hold while the clumps grow, or inside a circle of arcs the clumps, scaled together after growing (absent: the walls stand still)").optional().above(0);
   c.modifiers.add({"clumps", "replaces every disc by a rigid clump of the same area from a template, turned at random", t,
                    [](const Params& p, const BuildContext& ctx) -> std::unique_ptr<Modifier> {
                      ClumpSpec s{int(p.integer("members")), p.num("aspect_ratio"), p.integer("growth_steps"), p.num("growth_damping")};
@@ -167,7 +183,8 @@ void register_clumps(Catalog& c) {
                        p.block().fail("clumps: a clump's mass is its area's (the `disc` mass model); the scenario uses `sphere`");
                      std::unique_ptr<Controller> servo;
                      if (p.has("stress")) servo = packing::isotropic_servo(ctx, p.num("stress"), "clumps");
-                     return std::make_unique<ClumpGenesis>(s, ctx.material.density, ctx.seed * 1000003ull + 97, p.block(), std::move(servo));
+                     return std::make_unique<ClumpGenesis>(s, ctx.material.density, ctx.seed * 1000003ull + 97, p.block(), std::move(servo),
+                                                           p.has("stress") ? p.num("stress") : 0.0);
                    }});
 }
 

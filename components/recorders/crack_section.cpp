@@ -141,6 +141,19 @@ void crack_section(Json& json, std::ostringstream& md, const Simulation& sim, co
   const ContactProbe& probe = sim.contacts->probe();
   for (size_t c = 0; c < probe.pair_count(); ++c)
     if (probe.pair_status(c) == bonded) intact.push_back(probe.pair_particles(c));
+  // A rigid clump is never split: its members are joined as if bonded, and its area (the members' union,
+  // overlaps once) is counted on its first member.
+  const Clumps& cl = sim.scene.clumps;
+  for (size_t c = 0; c < cl.size(); ++c) {
+    std::vector<Circle> members;
+    for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k) {
+      const uint32_t i = cl.members[k];
+      members.push_back({p.pos[i], p.radius[i]});
+      area[i] = 0;
+      if (k > cl.first[c]) intact.push_back({cl.members[k - 1], i});
+    }
+    area[cl.members[cl.first[c]]] = union_properties(members).area;
+  }
   const std::vector<analysis::Fragment> frags = analysis::fragments(p.size(), intact, area);
   double total_area = 0;
   for (double a : area) total_area += a;
@@ -230,7 +243,7 @@ void crack_section(Json& json, std::ostringstream& md, const Simulation& sim, co
          << c.members.size() << " | " << c.length * 1e3 << " | " << c.orientation << " | " << c.angle_to_loading << " | "
          << c.tensile_share << " |\n";
   }
-  md << "\n" << frags.size() << " fragments (discs joined by intact bonds); the largest holds "
+  md << "\n" << frags.size() << " fragments (discs joined by intact bonds or by their clump); the largest holds "
      << 100 * (frags.empty() ? 0.0 : frags.front().area / total_area) << " % of the area (fragments.csv).\n";
 
   // The maps: at the marked stresses (the first time the curve reached each before its peak), and at the end.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "components/analysis/homogeneity.hpp"
+#include "components/circle_stress.hpp"
 #include "framework/config.hpp"
 #include "framework/file_io.hpp"
 #include "framework/json.hpp"
@@ -58,7 +59,10 @@ BodyFigures body_figures(const Scene& scene, const Vec2& lo, const Vec2& hi, dou
     solid += union_properties(members).area;
     ++b.bodies;
   }
-  b.porosity = 1 - solid / ((hi.x() - lo.x()) * (hi.y() - lo.y()));
+  // Inside a circle of arcs (the Brazilian disc's genesis) the specimen is the circle, not its bounding box.
+  const std::optional<Circle> circle = closed_circle(scene.walls);
+  const double area = circle ? M_PI * circle->radius * circle->radius : (hi.x() - lo.x()) * (hi.y() - lo.y());
+  b.porosity = 1 - solid / area;
   std::vector<std::pair<size_t, size_t>> pairs;
   std::vector<int> walls_of(cl.size() + p.size(), 0);
   size_t member_contacts = 0;

@@ -3,6 +3,8 @@
 #   rigid_grains          the disc specimen with voronoi_grains at 5 mm made rigid (`rigid: true`), both laws
 #   clumps_modulus_79GPa  the clump specimen, jiang_bond with the bond modulus lowered to 79 GPa
 #   grain_based           the disc specimen with laws/jiang_bond_grains.yaml (stronger bonds inside 5 mm grains)
+#   clumps_sigma_c_4GPa   laws/jiang_bond_clumps.yaml with the strip's σ_c at 4 GPa and τ at 460 MPa (inside the
+#                         strip's Coulomb cohesion √(σ_c·σ_t)/2 = 464 MPa): more shear capacity, seeds 1–3
 #   scenarios/ldb/measured/clumps/run_variants.sh [VARIANT ...]      (default: all; ROCKDEM=build/rockdem)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -13,7 +15,7 @@ mkdir -p "$out"
 csv="$here/variants.csv"
 [ -f "$csv" ] || echo "variant,law,seed,E_GPa,nu,UCS_MPa,sigma_ci_MPa,sigma_cd_MPa,DT_MPa" > "$csv"
 variants=("$@")
-[ ${#variants[@]} -gt 0 ] || variants=(rigid_grains clumps_modulus_79GPa grain_based)
+[ ${#variants[@]} -gt 0 ] || variants=(rigid_grains clumps_modulus_79GPa grain_based clumps_sigma_c_4GPa)
 rows=$(mktemp)
 run_pair() {  # variant law seed [--set ...]
   local variant=$1 law=$2 seed=$3; shift 3
@@ -38,6 +40,10 @@ for variant in "${variants[@]}"; do
         run_pair $variant jiang_bond $seed --set specimen.scenario=specimen_clumps.yaml --set contact_law.modulus=79GPa ;;
       grain_based)
         run_pair $variant jiang_bond_grains $seed ;;
+      clumps_sigma_c_4GPa)
+        [ $seed -le 3 ] || continue
+        run_pair $variant jiang_bond_clumps $seed --set specimen.scenario=specimen_clumps.yaml \
+          --set contact_law.compressive_strength=4GPa --set contact_law.shear_strength=460MPa ;;
       *) echo "unknown variant $variant" >&2; exit 2 ;;
     esac
   done

@@ -1,12 +1,16 @@
 #!/usr/bin/python3
-"""Mean ± sd per (specimen or variant, law) of clumps.csv and variants.csv, as the Markdown table of README.md."""
+"""Mean ± sd per (specimen or variant, law) of clumps.csv, variants.csv and shapes.csv, as the table of README.md."""
 import csv, statistics, sys, os
 here = os.path.dirname(os.path.abspath(__file__))
 rows = []
-for name in ("clumps.csv", "variants.csv"):
+for name in ("clumps.csv", "variants.csv", "shapes.csv"):
     path = os.path.join(here, name)
-    if os.path.exists(path):
-        rows += [dict(r, key=r.get("specimen") or r.get("variant")) for r in csv.DictReader(open(path))]
+    if not os.path.exists(path):
+        continue
+    for r in csv.DictReader(open(path)):
+        if "members" in r:  # shapes.csv: the template's shape, jiang_bond_clumps
+            r = dict(r, specimen=f"clumps, {r['members']} members, aspect ratio {r['aspect_ratio']}", law="jiang_bond_clumps")
+        rows.append(dict(r, key=r.get("specimen") or r.get("variant")))
 groups = {}
 for r in rows:
     groups.setdefault((r["key"], r["law"]), []).append(r)
