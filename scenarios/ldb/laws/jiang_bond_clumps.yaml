@@ -1,9 +1,10 @@
 # jiang_bond for Lac du Bonnet granite modelled with rigid two-disc clumps (scenarios/ldb/specimen_clumps.yaml):
 # laws/jiang_bond.yaml with one change, the bond modulus E_b from 140 to 79 GPa. Clumps raise the specimen's E
-# by half at the same bond stiffness (more contacts per body, 4.5 against 3.8); 79 GPa = 140 × 69/122 brings it
-# back to the granite's. Every strength, and every bound they keep (contact_laws/README.md §4), is the shipped
-# set's. Measured (seeds 1–5, 827 clumps of 1,654 member discs; scenarios/ldb/measured/clumps/README.md):
-# E 70 ± 0.6 GPa, ν 0.24, UCS 143 ± 9 MPa, direct tension 8.3 ± 1.5 MPa. Not calibrated: one point.
+# from 77 to 127 GPa at the same bond stiffness (more contacts per body); 79 GPa (140 × 69/122, from a first
+# measurement) brings it back near the granite's. Every strength, and every bound they keep (contact_laws/README.md §4), is the shipped
+# set's. Measured with suite_clumps.yaml (seeds 1–5, 827 clumps of 1,654 member discs;
+# scenarios/ldb/measured/clumps/README.md): E 71.8 ± 0.8 GPa, ν 0.23 ± 0.01, UCS 140 ± 5 MPa, direct tension
+# 9.4 ± 2.0 MPa, φ 59.9 ± 2.1°. Not calibrated: one point.
 description: jiang_bond on two-disc clumps (specimen_clumps.yaml), the shipped admissible set with the bond modulus lowered to 79 GPa
 contact_law:
   name: jiang_bond

@@ -5,6 +5,7 @@
 #   grain_based           the disc specimen with laws/jiang_bond_grains.yaml (stronger bonds inside 5 mm grains)
 #   clumps_sigma_c_4GPa   laws/jiang_bond_clumps.yaml with the strip's σ_c at 4 GPa and τ at 460 MPa (inside the
 #                         strip's Coulomb cohesion √(σ_c·σ_t)/2 = 464 MPa): more shear capacity, seeds 1–3
+#   clumps_all_bonded     laws/jiang_bond_clumps.yaml with every touching pair bonded (unbonded_fraction 0), seeds 1–3
 #   scenarios/ldb/measured/clumps/run_variants.sh [VARIANT ...]      (default: all; ROCKDEM=build/rockdem)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -15,7 +16,7 @@ mkdir -p "$out"
 csv="$here/variants.csv"
 [ -f "$csv" ] || echo "variant,law,seed,E_GPa,nu,UCS_MPa,sigma_ci_MPa,sigma_cd_MPa,DT_MPa" > "$csv"
 variants=("$@")
-[ ${#variants[@]} -gt 0 ] || variants=(rigid_grains clumps_modulus_79GPa grain_based clumps_sigma_c_4GPa)
+[ ${#variants[@]} -gt 0 ] || variants=(rigid_grains clumps_modulus_79GPa grain_based clumps_sigma_c_4GPa clumps_all_bonded)
 rows=$(mktemp)
 run_pair() {  # variant law seed [--set ...]
   local variant=$1 law=$2 seed=$3; shift 3
@@ -44,6 +45,9 @@ for variant in "${variants[@]}"; do
         [ $seed -le 3 ] || continue
         run_pair $variant jiang_bond_clumps $seed --set specimen.scenario=specimen_clumps.yaml \
           --set contact_law.compressive_strength=4GPa --set contact_law.shear_strength=460MPa ;;
+      clumps_all_bonded)
+        [ $seed -le 3 ] || continue
+        run_pair $variant jiang_bond_clumps $seed --set specimen.scenario=specimen_clumps.yaml --set contact_law.unbonded_fraction=0 ;;
       *) echo "unknown variant $variant" >&2; exit 2 ;;
     esac
   done
