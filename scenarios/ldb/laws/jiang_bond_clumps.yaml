@@ -4,7 +4,8 @@
 # measurement) brings it back near the granite's. Every strength, and every bound they keep (contact_laws/README.md §4), is the shipped
 # set's. Measured with suite_clumps.yaml (seeds 1–5, 827 clumps of 1,654 member discs;
 # scenarios/ldb/measured/clumps/README.md): E 71.8 ± 0.8 GPa, ν 0.23 ± 0.01, UCS 140 ± 5 MPa, direct tension
-# 9.4 ± 2.0 MPa, φ 59.9 ± 2.1°. Not calibrated: one point.
+# 9.4 ± 2.0 MPa, φ 59.9 ± 2.1°; Brazilian 18.5 ± 3.2 MPa on specimen_disc_circle_clumps.yaml. Not calibrated:
+# one point.
 description: jiang_bond on two-disc clumps (specimen_clumps.yaml), the shipped admissible set with the bond modulus lowered to 79 GPa
 contact_law:
   name: jiang_bond
