@@ -69,6 +69,15 @@ set_tests_properties("python: the small bonded uniaxial run with the xdmf record
                      "python: meshio reads the xdmf series, equal to run.h5 and series.csv"
                      "python: the README's example draws its figure, and its HDF5 layout is the files'"
                      PROPERTIES LABELS python)
+# A small clump run with the xdmf recorder: its frames through meshio (clump field, rigid members) against run.h5.
+set(python_clump_run ${CMAKE_CURRENT_BINARY_DIR}/python_xdmf_clump_run)
+add_test(NAME "python: a small clump run with the xdmf recorder"
+         COMMAND $<TARGET_FILE:rockdem> run ${CMAKE_CURRENT_SOURCE_DIR}/python/xdmf_clumps.yaml --quiet --out ${python_clump_run})
+add_test(NAME "python: meshio reads a clump run's xdmf series, every disc with its clump, members rigid"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_xdmf_clumps.py ${python_clump_run})
+set_tests_properties("python: a small clump run with the xdmf recorder" PROPERTIES FIXTURES_SETUP python_clump_run LABELS python)
+set_tests_properties("python: meshio reads a clump run's xdmf series, every disc with its clump, members rigid"
+                     PROPERTIES FIXTURES_REQUIRED python_clump_run LABELS python)
 # The installed program, run away from the source tree, and the Debian package (tests/install/).
 add_test(NAME "install: cmake --install into a moved prefix runs the main job from another folder"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_run.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
