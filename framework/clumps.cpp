@@ -121,15 +121,15 @@ uint32_t add_clump(Particles& p, Clumps& cl, const std::vector<uint32_t>& member
   }
   // One body: every member reaches every other through members that overlap or touch.
   std::vector<uint8_t> reached(members.size(), 0);
-  std::vector<size_t> todo{0};
+  std::vector<size_t> frontier{0};
   reached[0] = 1;
-  while (!todo.empty()) {
-    const size_t a = todo.back();
-    todo.pop_back();
+  while (!frontier.empty()) {
+    const size_t a = frontier.back();
+    frontier.pop_back();
     for (size_t b = 0; b < members.size(); ++b)
       if (!reached[b] && (circles[a].centre - circles[b].centre).norm() <= circles[a].radius + circles[b].radius + join_gap) {
         reached[b] = 1;
-        todo.push_back(b);
+        frontier.push_back(b);
       }
   }
   if (std::find(reached.begin(), reached.end(), 0) != reached.end())
@@ -156,6 +156,11 @@ uint32_t add_clump(Particles& p, Clumps& cl, const std::vector<uint32_t>& member
   cl.mass.push_back(density * thickness * u.area);
   cl.inertia.push_back(density * thickness * u.polar_moment);
   cl.fixed.push_back(0);
+  cl.inv_mass.push_back(1.0 / cl.mass.back());
+  cl.inv_inertia.push_back(1.0 / cl.inertia.back());
+  double reach = 0;
+  for (size_t k = 0; k < members.size(); ++k) reach = std::max(reach, cl.offset[cl.first[c] + k].norm() + circles[k].radius);
+  cl.reach.push_back(reach);
   place_members(p, cl);
   return c;
 }
@@ -206,6 +211,12 @@ void remove_particles(Particles& p, Clumps& cl, const std::vector<uint32_t>& kee
     if (c >= 0) c = new_clump[size_t(c)];
   cl = std::move(out);
   cl.refresh(p);
+}
+
+double clump_area(const Particles& p, const Clumps& cl, size_t c) {
+  std::vector<Circle> members;
+  for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k) members.push_back({p.pos[cl.members[k]], p.radius[cl.members[k]]});
+  return union_properties(members).area;
 }
 
 void Clumps::refresh(const Particles& p) {

@@ -39,8 +39,9 @@ struct Clumps {
   std::vector<Vec2> offset;          // the member's centre in the clump's frame (at angle 0)
   std::vector<double> angle_offset;  // the member's angle minus the clump's
 
-  // Derived, for the step: 1/M, 1/I and the reach (the largest |offset| + radius of a member). Simulation::
-  // prepare refreshes them; so must whoever changes masses or offsets.
+  // Derived, for the step: 1/M, 1/I and the reach (the largest |offset| + radius of a member). add_clump,
+  // remove_particles, load_state and Simulation::prepare keep them; whoever changes masses or offsets otherwise
+  // calls refresh.
   std::vector<double> inv_mass, inv_inertia, reach;
   void refresh(const Particles& p);
 
@@ -69,6 +70,9 @@ MotionStats integrate_clumps(Particles& p, Clumps& cl, double dt, double alpha, 
 
 // Members placed and given velocities from their clumps' state (after a load, or after a clump was moved).
 void place_members(Particles& p, const Clumps& cl);
+
+// The area of clump c's members' union, where they are now.
+double clump_area(const Particles& p, const Clumps& cl, size_t c);
 
 // The centre a particle's contacts turn about: its clump's centroid, or its own centre.
 inline Vec2 body_centre(const Particles& p, const Clumps& cl, uint32_t i) {

@@ -97,9 +97,7 @@ double clump_critical_timestep(const Scene& scene, const PairList& pairs, const 
     } else if (body(i) == i) {
       // A clump with no neighbour yet will meet one at its reach.
       const size_t c = size_t(p.clump[i]);
-      double reach = 0;
-      for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k)
-        reach = std::max(reach, cl.offset[k].norm() + p.radius[cl.members[k]]);
+      const double reach = cl.reach[c];
       // Translation and rotation are coupled through the lever arms (a contact off the centroid line moves
       // both): a single contact at lever a has ω² = k/M + k·a²/I, and the sum bounds the highest
       // frequency of many, so the step uses it rather than the smaller of the two alone.

@@ -275,6 +275,7 @@ void load_state(const std::string& path, Simulation& sim, std::string& note) {
       size_t members = 0;
       for (int32_t c : p.clump) members += c >= 0;
       if (members != nm) throw H5Error("particles/clump names members that clumps/members lacks");
+      cl.refresh(p);
     }
     s.time = f.attr_double("/", "time");
     s.step = uint64_t(f.attr_double("/", "step"));

@@ -273,10 +273,7 @@ Measures measure(const Simulation& sim, const StrainReference& ref) {
     bodies -= cl.member_count(c) - 1;
     ke += 0.5 * cl.mass[c] * cl.vel[c].squaredNorm() + 0.5 * cl.inertia[c] * cl.omega[c] * cl.omega[c];
     const uint8_t held = cl.fixed[c];
-    double reach = 0;
-    for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k)
-      reach = std::max(reach, cl.offset[k].norm() + p.radius[cl.members[k]]);
-    const double turn = held & fix_rotation ? 0.0 : std::abs(cl.torque[c]) / reach;
+    const double turn = held & fix_rotation ? 0.0 : std::abs(cl.torque[c]) / cl.reach[c];
     if (!held) unbalanced += cl.force[c].norm() + turn;
     else if ((held & (fix_x | fix_y)) == (fix_x | fix_y)) unbalanced += turn;
     else unbalanced += Vec2(held & fix_x ? 0.0 : cl.force[c].x(), held & fix_y ? 0.0 : cl.force[c].y()).norm() + turn;

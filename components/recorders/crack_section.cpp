@@ -145,14 +145,11 @@ void crack_section(Json& json, std::ostringstream& md, const Simulation& sim, co
   // overlaps once) is counted on its first member.
   const Clumps& cl = sim.scene.clumps;
   for (size_t c = 0; c < cl.size(); ++c) {
-    std::vector<Circle> members;
     for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k) {
-      const uint32_t i = cl.members[k];
-      members.push_back({p.pos[i], p.radius[i]});
-      area[i] = 0;
-      if (k > cl.first[c]) intact.push_back({cl.members[k - 1], i});
+      area[cl.members[k]] = 0;
+      if (k > cl.first[c]) intact.push_back({cl.members[k - 1], cl.members[k]});
     }
-    area[cl.members[cl.first[c]]] = union_properties(members).area;
+    area[cl.members[cl.first[c]]] = clump_area(p, cl, c);
   }
   const std::vector<analysis::Fragment> frags = analysis::fragments(p.size(), intact, area);
   double total_area = 0;

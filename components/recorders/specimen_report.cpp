@@ -54,9 +54,7 @@ BodyFigures body_figures(const Scene& scene, const Vec2& lo, const Vec2& hi, dou
   for (size_t i = 0; i < p.size(); ++i)
     if (p.clump[i] < 0) solid += M_PI * p.radius[i] * p.radius[i], ++b.bodies;
   for (size_t c = 0; c < cl.size(); ++c) {
-    std::vector<Circle> members;
-    for (uint32_t k = cl.first[c]; k < cl.first[c + 1]; ++k) members.push_back({p.pos[cl.members[k]], p.radius[cl.members[k]]});
-    solid += union_properties(members).area;
+    solid += clump_area(p, cl, c);
     ++b.bodies;
   }
   // Inside a circle of arcs (the Brazilian disc's genesis) the specimen is the circle, not its bounding box.

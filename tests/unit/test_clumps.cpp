@@ -70,6 +70,22 @@ class EvenLoad final : public Controller {
   Vec2 total_;
 };
 
+// Two-disc clumps' member discs of radius r on a grid of cols × rows cells `spacing` apart (the first cell's
+// centre 3 mm from the corner), each pair `half` × r either side of its cell's centre at a random angle, with a
+// random common velocity of at most `speed` per component. The clumps themselves are the caller's to make.
+void add_clump_grid(Particles& p, Random& rng, int cols, int rows, double spacing, double half, double speed) {
+  const double r = 1e-3;
+  for (int a = 0; a < cols; ++a)
+    for (int b = 0; b < rows; ++b) {
+      const Vec2 c(spacing * a + 3e-3, spacing * b + 3e-3);
+      const double t = rng.uniform(0, 2 * pi);
+      const uint32_t k = uint32_t(p.size());
+      p.add(c - half * r * Vec2(std::cos(t), std::sin(t)), r);
+      p.add(c + half * r * Vec2(std::cos(t), std::sin(t)), r);
+      p.vel[k] = p.vel[k + 1] = Vec2(rng.uniform(-speed, speed), rng.uniform(-speed, speed));
+    }
+}
+
 }  // namespace
 
 TEST_CASE("clumps: two overlapping discs have the mass and inertia of their exact union", "[clumps]") {
@@ -146,16 +162,7 @@ TEST_CASE("clumps: a box of clumps without damping keeps its energy", "[clumps]"
   sim.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0}");
   Particles& p = sim.scene.particles;
   Random rng(3);
-  const double r = 1e-3;
-  for (int a = 0; a < 6; ++a)
-    for (int b = 0; b < 10; ++b) {
-      const Vec2 c(4e-3 * a + 3e-3, 4e-3 * b + 3e-3);
-      const double t = rng.uniform(0, 2 * pi);
-      const uint32_t k = uint32_t(p.size());
-      p.add(c - 0.6 * r * Vec2(std::cos(t), std::sin(t)), r);
-      p.add(c + 0.6 * r * Vec2(std::cos(t), std::sin(t)), r);
-      p.vel[k] = p.vel[k + 1] = Vec2(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5));
-    }
+  add_clump_grid(p, rng, 6, 10, 4e-3, 0.6, 0.5);
   assign_masses(p, Material{2650, MassModel::disc}, 1.0);
   for (uint32_t k = 0; k < p.size(); k += 2) add_clump(p, sim.scene.clumps, {k, k + 1}, 2650, 1.0);
   for (size_t c = 0; c < sim.scene.clumps.size(); ++c) sim.scene.clumps.omega[c] = rng.uniform(-200, 200);
@@ -279,16 +286,7 @@ void fill_box(Simulation& sim) {
   sim.contacts = test::make_law("linear", "{kn: 1.0e6, friction: 0.5}");
   Particles& p = sim.scene.particles;
   Random rng(5);
-  const double r = 1e-3;
-  for (int a = 0; a < 40; ++a)
-    for (int b = 0; b < 50; ++b) {
-      const Vec2 c(3.05e-3 * a + 3e-3, 3.05e-3 * b + 3e-3);
-      const double t = rng.uniform(0, 2 * pi);
-      const uint32_t k = uint32_t(p.size());
-      p.add(c - 0.5 * r * Vec2(std::cos(t), std::sin(t)), r);
-      p.add(c + 0.5 * r * Vec2(std::cos(t), std::sin(t)), r);
-      p.vel[k] = p.vel[k + 1] = Vec2(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
-    }
+  add_clump_grid(p, rng, 40, 50, 3.05e-3, 0.5, 0.3);
   p.add(Vec2(0.1255, 0.08), 1.2e-3);  // a free disc among the clumps
   assign_masses(p, Material{2650, MassModel::disc}, 1.0);
   for (uint32_t k = 0; k + 1 < p.size(); k += 2) add_clump(p, sim.scene.clumps, {k, k + 1}, 2650, 1.0);

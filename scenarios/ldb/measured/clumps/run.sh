@@ -18,17 +18,7 @@ for specimen in specimen.yaml specimen_clumps.yaml; do
       rm -rf "$u" "$t"
       "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --quiet --out "$u" --set law=$law --set seed=$seed --set specimen.scenario=$specimen
       "$rockdem" run "$root/scenarios/ldb/tension.yaml" --quiet --out "$t" --set law=$law --set seed=$seed --set specimen.scenario=$specimen
-      /usr/bin/python3 - "$u/report.json" "$t/report.json" "$specimen" "$law" "$seed" >> "$csv.part" <<'PY'
-import json, sys
-u = json.load(open(sys.argv[1])); t = json.load(open(sys.argv[2]))
-def g(d, *keys):
-    for k in keys:
-        if k in d and d[k] is not None: return d[k]
-    return float("nan")
-print(",".join(str(x) for x in [sys.argv[3], sys.argv[4], sys.argv[5],
-      g(u, "young_modulus") / 1e9, g(u, "poisson_ratio"), g(u, "ucs") / 1e6, g(u, "sigma_ci") / 1e6,
-      g(u, "sigma_cd") / 1e6, g(t, "tensile_strength", "direct_tensile_strength") / 1e6]))
-PY
+      "$here/figures.py" "$u/report.json" "$t/report.json" "$specimen" "$law" "$seed" >> "$csv.part"
     done
   done
 done

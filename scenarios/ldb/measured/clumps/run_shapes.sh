@@ -18,12 +18,7 @@ for shape in "2 1.8" "3 2.2" "3 1.6"; do
     rm -rf "$u" "$t"
     "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --quiet --out "$u" "${common[@]}"
     "$rockdem" run "$root/scenarios/ldb/tension.yaml" --quiet --out "$t" "${common[@]}"
-    /usr/bin/python3 - "$u/report.json" "$t/report.json" $1 $2 $seed >> "$here/shapes.csv.part" <<'PY'
-import json, sys
-u = json.load(open(sys.argv[1])); t = json.load(open(sys.argv[2]))
-print(",".join(str(x) for x in sys.argv[3:6] + [u["young_modulus"] / 1e9, u["poisson_ratio"], u["ucs"] / 1e6,
-      u["sigma_ci"] / 1e6, u["sigma_cd"] / 1e6, t["tensile_strength"] / 1e6]))
-PY
+    "$here/figures.py" "$u/report.json" "$t/report.json" $1 $2 $seed >> "$here/shapes.csv.part"
   done
 done
 mv "$here/shapes.csv.part" "$here/shapes.csv"

@@ -24,12 +24,7 @@ run_pair() {  # variant law seed [--set ...]
   rm -rf "$u" "$t"
   "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --quiet --out "$u" --set law=$law --set seed=$seed "$@"
   "$rockdem" run "$root/scenarios/ldb/tension.yaml" --quiet --out "$t" --set law=$law --set seed=$seed "$@"
-  /usr/bin/python3 - "$u/report.json" "$t/report.json" "$variant" "$law" "$seed" >> "$rows" <<'PY'
-import json, sys
-u = json.load(open(sys.argv[1])); t = json.load(open(sys.argv[2]))
-print(",".join(str(x) for x in [sys.argv[3], sys.argv[4], sys.argv[5], u["young_modulus"] / 1e9, u["poisson_ratio"],
-      u["ucs"] / 1e6, u["sigma_ci"] / 1e6, u["sigma_cd"] / 1e6, t["tensile_strength"] / 1e6]))
-PY
+  "$here/figures.py" "$u/report.json" "$t/report.json" "$variant" "$law" "$seed" >> "$rows"
 }
 for variant in "${variants[@]}"; do
   for seed in 1 2 3 4 5; do
