@@ -12,9 +12,14 @@ namespace rockdem {
 
 namespace detail {
 
+// The hot contact pass calls these once per candidate pair. GCC stopped inlining them into the pass once the
+// translation unit that instantiates every law grew (ce88194), and the call cost the granular step 38 % at one
+// thread: they are forced inline.
+#define ROCKDEM_HOT_INLINE [[gnu::always_inline]] inline
+
 // The relative motion of the pair along n (for touching pairs, and for bonded pairs that act apart).
-inline void particle_pair_motion(const Particles& p, uint32_t i, uint32_t j, double dt, const Vec2& n,
-                                 ContactKinematics& k) {
+ROCKDEM_HOT_INLINE void particle_pair_motion(const Particles& p, uint32_t i, uint32_t j, double dt, const Vec2& n,
+                                             ContactKinematics& k) {
   Vec2 s = perp(n);
   Vec2 dv = p.vel[j] - p.vel[i];
   k.vn = dv.dot(n);
@@ -27,26 +32,38 @@ inline void particle_pair_motion(const Particles& p, uint32_t i, uint32_t j, dou
   k.inv_mj = p.inv_mass[j];
 }
 
-// Kinematics of the pair (i, j): returns false when the discs do not touch.
+// The centres' separation of the pair (i, j), before any square root: most candidate pairs of a granular
+// scene do not touch, and a law that does not act apart needs nothing more of them.
+struct PairSeparation {
+  Vec2 d;        // from i to j
+  double dist2;  // |d|²
+  double rsum;   // r_i + r_j
+  bool touching() const { return dist2 < rsum * rsum; }
+};
+ROCKDEM_HOT_INLINE PairSeparation particle_pair_separation(const Particles& p, uint32_t i, uint32_t j) {
+  const Vec2 d = p.pos[j] - p.pos[i];
+  return {d, d.squaredNorm(), p.radius[i] + p.radius[j]};
+}
+
+// The normal, the overlap (negative for a gap) and the relative motion, from the separation.
+ROCKDEM_HOT_INLINE void particle_pair_motion(const Particles& p, uint32_t i, uint32_t j, double dt, const PairSeparation& sep,
+                                             Vec2& n, ContactKinematics& k) {
+  const double dist = std::sqrt(sep.dist2);
+  n = dist > 0 ? Vec2(sep.d / dist) : Vec2(1, 0);
+  k.overlap = sep.rsum - dist;
+  particle_pair_motion(p, i, j, dt, n, k);
+}
+
+// Kinematics of the pair (i, j): returns false when the discs do not touch (n and the overlap are set either way).
 inline bool particle_pair_kinematics(const Particles& p, uint32_t i, uint32_t j, double dt, Vec2& n,
                                      ContactKinematics& k) {
-  Vec2 d = p.pos[j] - p.pos[i];
-  double dist2 = d.squaredNorm();
-  double rsum = p.radius[i] + p.radius[j];
-  if (dist2 >= rsum * rsum) {
-    k.overlap = rsum - std::sqrt(dist2);
-    n = dist2 > 0 ? Vec2(d / std::sqrt(dist2)) : Vec2(1, 0);
-    return false;
-  }
-  double dist = std::sqrt(dist2);
-  n = dist > 0 ? Vec2(d / dist) : Vec2(1, 0);
-  k.overlap = rsum - dist;
-  particle_pair_motion(p, i, j, dt, n, k);
-  return true;
+  const PairSeparation sep = particle_pair_separation(p, i, j);
+  particle_pair_motion(p, i, j, dt, sep, n, k);
+  return sep.touching();
 }
 
 // Particle i against wall w: the wall is body j (no rotation, infinite mass), n points from particle to wall.
-inline bool wall_pair_kinematics(const Particles& p, const Wall& w, uint32_t i, double dt, Vec2& n,
+ROCKDEM_HOT_INLINE bool wall_pair_kinematics(const Particles& p, const Wall& w, uint32_t i, double dt, Vec2& n,
                                  ContactKinematics& k) {
   Vec2 q = closest_on_wall(w, p.pos[i]);
   Vec2 d = q - p.pos[i];

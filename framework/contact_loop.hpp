@@ -109,15 +109,14 @@ class ContactForces final : public ContactModel, public ContactProbe {
   // and the torques on i and j. A bond break is appended to `events`.
   static bool evaluate(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, double dt,
                        std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
+    const detail::PairSeparation sep = detail::particle_pair_separation(p, i, j);
+    if (!sep.touching() && !Law::acts_apart(st)) {
+      Law::separate(st);
+      return false;
+    }
     Vec2 n;
     ContactKinematics k;
-    if (!detail::particle_pair_kinematics(p, i, j, dt, n, k)) {
-      if (!Law::acts_apart(st)) {
-        Law::separate(st);
-        return false;
-      }
-      detail::particle_pair_motion(p, i, j, dt, n, k);
-    }
+    detail::particle_pair_motion(p, i, j, dt, sep, n, k);
     const ContactForce f = Law::force(k, st, pp);
     if constexpr (Law::breaks)
       if (f.broke != BreakMode::none) events.push_back(event(p, i, j, n, k, f));
