@@ -77,7 +77,9 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
   std::vector<Controller*> controllers;
   for (auto& c : phase.controllers) controllers.push_back(c.get());
   const double saved_damping = scene.local_damping;
+  if (phase.fire) scene.local_damping = 0;  // FIRE is the dissipation: its velocity resets and turns
   if (phase.local_damping) scene.local_damping = *phase.local_damping;
+  const bool fire_phase = phase.fire;
 
   if (resume && phase.script)
     throw ConfigError("phase " + phase.name + ": a phase driven by a Lua script cannot be resumed from a checkpoint "
@@ -86,10 +88,15 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     sim.begin_phase();
     for (auto& mod : phase.modifiers) mod->apply(sim);
     for (Controller* c : controllers) c->begin(scene);
+    if (fire_phase) sim.fire.emplace(scene.dt);
   } else {
     sim.invalidate_neighbors();  // the saved time step stays; only the candidate lists are rebuilt
     for (size_t k = 0; k < controllers.size(); ++k)
       controllers[k]->resume(scene, k < resume->controller_state.size() ? resume->controller_state[k] : std::vector<double>{});
+    if (fire_phase) {
+      sim.fire.emplace(scene.dt);
+      sim.fire->resume(resume->fire_state);
+    }
   }
   const StrainReference ref = resume ? resume->ref : StrainReference::of(scene);
   const uint64_t start_step = resume ? resume->start_step : scene.step;
@@ -97,6 +104,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
   {
     std::ostringstream os;
     os << "phase " << phase.name << ": dt = " << scene.dt << " s, local damping " << scene.local_damping;
+    if (phase.fire) os << ", minimised by FIRE";
     for (Controller* c : controllers) os << "; " << c->describe();
     sim.log.line(os.str());
   }
@@ -186,6 +194,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     if (hooks.checkpoint && hooks.checkpoint_every && n % hooks.checkpoint_every == 0 && reason.empty()) {
       PhaseProgress pr{start_step, start_time, ref, peak, {}};
       for (Controller* c : controllers) pr.controller_state.push_back(c->state());
+      if (sim.fire) pr.fire_state = sim.fire->state();
       hooks.checkpoint(phase, pr);
     }
     if (!reason.empty()) {
@@ -195,6 +204,14 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     }
   }
   for (Controller* c : controllers) c->end(scene);
+  if (sim.fire) {
+    std::ostringstream os;
+    os << "phase " << phase.name << ": FIRE went uphill (every body stopped) in " << sim.fire->uphill_steps() << " of "
+       << sim.fire->uphill_steps() + sim.fire->downhill_steps() << " steps";
+    sim.log.line(os.str());
+    scene.dt = sim.fire->max_dt();  // what the phase would have ended with
+    sim.fire.reset();
+  }
   if (phase.zero_velocities) {
     auto& p = scene.particles;
     std::fill(p.vel.begin(), p.vel.end(), Vec2::Zero());

@@ -48,6 +48,7 @@ struct Phase {
   std::vector<std::unique_ptr<Controller>> controllers;
   StopRule stop;
   std::optional<double> local_damping;  // overrides the run's setting for this phase
+  bool fire = false;                    // minimise with FIRE (no local damping unless the phase sets it)
   std::string save_specimen;            // file name in the run folder, or empty
   bool zero_velocities = false;         // at the end: particles at rest (packers use it)
   EscapeRule escape;                    // what happens to discs that leave the box
@@ -67,6 +68,7 @@ struct PhaseProgress {
   StrainReference ref;
   double peak = -1e300;
   std::vector<std::vector<double>> controller_state;  // Controller::state() of each of the phase's controllers
+  std::vector<double> fire_state;                     // Fire::state() in a FIRE phase
 };
 
 struct PhaseHooks {

@@ -202,6 +202,10 @@ Scenario Scenario::build(ConfigNode root, bool unsafe_lua) {
     }
     ph.stop = StopRule::parse(pn.child("stop"), ph.script != nullptr);
     if (pp_phase.has("local_damping")) ph.local_damping = pp_phase.num("local_damping");
+    ph.fire = pp_phase.str("minimiser") == "fire";
+    if (ph.fire && (!ph.stop.equilibrium || ph.stop.axial_strain || ph.stop.peak_drop || ph.script))
+      pn.child("minimiser").fail("FIRE reaches a static state, its path is not physical: a phase minimised by FIRE stops at `equilibrium` "
+                                 "and not at `axial_strain` or `peak_drop`, and has no Lua script");
     if (pp_phase.has("save_specimen")) ph.save_specimen = pp_phase.str("save_specimen");
     ph.zero_velocities = pp_phase.flag("zero_velocities");
     ph.escape = EscapeRule::parse(pp_phase);
@@ -373,6 +377,7 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
           if (resume_at.controller_state[c].size() <= i) resume_at.controller_state[c].resize(i + 1);
           resume_at.controller_state[c][i] = v;
         }
+      for (size_t i = 0; saved.count("fire:" + std::to_string(i)); ++i) resume_at.fire_state.push_back(saved.at("fire:" + std::to_string(i)));
       sim.log.line("resumed from checkpoint.h5 at step " + std::to_string(sim.scene.step) + ", phase " +
                    phases_.at(first_phase).name);
       packing_contacts_.reset();
@@ -416,6 +421,7 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
       for (size_t c = 0; c < pr.controller_state.size(); ++c)
         for (size_t i = 0; i < pr.controller_state[c].size(); ++i)
           progress_attrs["controller:" + std::to_string(c) + ":" + std::to_string(i)] = pr.controller_state[c][i];
+      for (size_t i = 0; i < pr.fire_state.size(); ++i) progress_attrs["fire:" + std::to_string(i)] = pr.fire_state[i];
       for (auto& r : recorders_)
         if (!r->stream_name().empty()) progress_attrs["bytes:" + r->stream_name()] = double(r->stream_bytes());
       ProgressArrays arrays{{"interior", {}}, {"interior_pos", {}}};

@@ -66,7 +66,8 @@ ParamTable phase_table() {
   t.block_list("modifiers", "changes made once when the phase starts (e.g. bond_installer)").optional();
   t.block_list("controllers", "boundary controllers active in this phase").optional();
   t.block("stop", "stop condition (first met ends the phase)");
-  t.number("local_damping", units::none, "local damping for this phase").optional().min(0).below(1);
+  t.number("local_damping", units::none, "local damping for this phase (0 under FIRE unless given)").optional().min(0).below(1);
+  t.choice("minimiser", {"damped", "fire"}, "how a phase that only needs a static state gets there: damped dynamics, or FIRE (framework/fire.hpp; the phase must stop at `equilibrium`, not at a strain or a peak)").def("damped");
   t.string("save_specimen", "save the state at the end of the phase to this file in the run folder").optional();
   t.boolean("zero_velocities", "set particle velocities to zero at the end of the phase").def(false);
   t.choice("escape", {"freeze", "stop", "ignore"}, "discs that leave the walls' box (grown by escape_margin): frozen where they left and counted, a stop with exit 1, or left to fly").def("freeze");

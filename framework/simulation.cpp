@@ -121,6 +121,7 @@ void Simulation::step(const std::vector<Controller*>& controllers) {
     w.a += d;
     w.b += d;
   }
+  if (fire) fire->adjust(p, scene.clumps, scene.dt, threads);
   max_disp2_ = ms.max_disp2;
   scene.time += scene.dt;
   ++scene.step;

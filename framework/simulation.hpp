@@ -13,6 +13,7 @@
 
 #include "framework/contact_model.hpp"
 #include "framework/controller.hpp"
+#include "framework/fire.hpp"
 #include "framework/log.hpp"
 #include "framework/neighbor.hpp"
 #include "framework/scene.hpp"
@@ -40,6 +41,8 @@ class Simulation {
   double dt_safety = 0.8;
   // Rotation is integrated only when the contact law produces torques (friction or moments).
   bool rotation = true;
+  // Set for the phases that minimise with FIRE (framework/fire.hpp) instead of damped dynamics.
+  std::optional<Fire> fire;
 
   // Finishes setting up after particles and walls exist: masses derived, neighbour list, contact sync.
   void prepare();

@@ -128,14 +128,17 @@ inline std::unique_ptr<Controller> isotropic_servo(const BuildContext& ctx, doub
 // The packer's last phase: all four walls hold the installation stress until the assembly is at rest; the
 // log gives the porosity and the stresses reached.
 inline void install_stress(Simulation& sim, const BuildContext& ctx, Progress* progress, double stress, double equilibrium,
-                           uint64_t max_steps, const std::string& packer) {
+                           uint64_t max_steps, const std::string& packer, bool fire = false) {
   Phase consolidate;
   consolidate.name = "pack";
   consolidate.stop.equilibrium = equilibrium;
   consolidate.stop.max_steps = max_steps;
   consolidate.zero_velocities = true;
   consolidate.controllers.push_back(isotropic_servo(ctx, stress, packer));
-  consolidate.local_damping = 0.7;
+  if (fire)
+    consolidate.fire = true;  // its own dissipation: no local damping
+  else
+    consolidate.local_damping = 0.7;
   PhaseHooks hooks;
   hooks.progress = progress;
   PhaseOutcome out = run_phase(sim, consolidate, hooks);

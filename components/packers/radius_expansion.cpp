@@ -19,6 +19,7 @@ namespace {
 struct ExpansionSpec {
   double width, height, r_min, r_max, porosity, stress, equilibrium;
   int64_t count, growth_steps, max_steps;
+  bool fire;  // settle at the stress with FIRE rather than damped dynamics
 };
 
 class RadiusExpansion final : public Packer {
@@ -118,7 +119,7 @@ class RadiusExpansion final : public Packer {
     sim.prepare();  // radii changed: refresh the skin and minimum radius
 
     // Consolidate: all four walls hold the isotropic stress until the assembly is in equilibrium.
-    packing::install_stress(sim, ctx, progress, s_.stress, s_.equilibrium, uint64_t(s_.max_steps), "radius_expansion");
+    packing::install_stress(sim, ctx, progress, s_.stress, s_.equilibrium, uint64_t(s_.max_steps), "radius_expansion", s_.fire);
   }
 
   std::string describe() const override { return "radius expansion"; }
@@ -144,12 +145,13 @@ void register_radius_expansion(Catalog& c) {
   t.number("equilibrium", units::none, "settled when mean unbalanced / mean contact force is below this").def(1e-3).above(0).below(1);
   t.integer("growth_steps", "steps over which radii grow to full size").def(int64_t(2000)).min(1);
   t.integer("max_steps", "limit on the settling steps").def(int64_t(200000)).min(1);
+  t.choice("minimiser", {"damped", "fire"}, "how the packing settles at `stress`: damped dynamics (local damping 0.7) or FIRE (framework/fire.hpp)").def("damped");
   c.packers.add({"radius_expansion", "random seeds grown to a porosity, settled at an isotropic stress", t,
                  [](const Params& p, const BuildContext&) -> std::unique_ptr<Packer> {
                    ExpansionSpec s{p.num("width"), p.num("height"), p.num("r_min"), p.num("r_max"),
                                    p.num("porosity"), p.num("stress"), p.num("equilibrium"),
                                    p.has("count") ? p.integer("count") : 0, p.integer("growth_steps"),
-                                   p.integer("max_steps")};
+                                   p.integer("max_steps"), p.str("minimiser") == "fire"};
                    if (s.r_max < s.r_min) p.node("r_max").fail("r_max must not be smaller than r_min");
                    if (2 * s.r_max >= std::min(s.width, s.height)) p.node("r_max").fail("discs do not fit in the box");
                    return std::make_unique<RadiusExpansion>(s);

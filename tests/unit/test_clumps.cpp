@@ -331,3 +331,31 @@ TEST_CASE("clumps: the same bytes on one and two threads and across save and loa
   CHECK(one.scene.clumps.omega == again.scene.clumps.omega);
   std::filesystem::remove(path);
 }
+
+TEST_CASE("clumps: FIRE moves clumps as bodies and gives the same bytes on one and two threads", "[clumps][fire]") {
+  Simulation one, two;
+  fill_box(one);
+  fill_box(two);
+  for (Simulation* s : {&one, &two}) {
+    s->scene.local_damping = 0;
+    s->prepare();
+    s->begin_phase();
+    s->fire.emplace(s->scene.dt);
+  }
+  const StrainReference ref = StrainReference::of(one.scene);
+  const double before = measure(one, ref).kinetic_energy;
+  one.threads = 1;
+  two.threads = 2;
+  for (int k = 0; k < 3000; ++k) one.step({}), two.step({});
+  CHECK(state_hash(one.scene.particles) == state_hash(two.scene.particles));
+  CHECK(one.scene.clumps.omega == two.scene.clumps.omega);
+  CHECK(one.fire->uphill_steps() == two.fire->uphill_steps());
+  CHECK(one.fire->uphill_steps() > 0);
+  // Rigid: a clump's members keep their distance.
+  const Particles& p = one.scene.particles;
+  for (size_t c = 0; c < one.scene.clumps.size(); ++c) {
+    const uint32_t a = one.scene.clumps.members[one.scene.clumps.first[c]], b = one.scene.clumps.members[one.scene.clumps.first[c] + 1];
+    CHECK((p.pos[a] - p.pos[b]).norm() == Approx(1e-3).epsilon(1e-9));
+  }
+  CHECK(measure(one, ref).kinetic_energy < before);
+}
