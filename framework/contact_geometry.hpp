@@ -54,12 +54,22 @@ ROCKDEM_HOT_INLINE void particle_pair_motion(const Particles& p, uint32_t i, uin
   particle_pair_motion(p, i, j, dt, n, k);
 }
 
-// Kinematics of the pair (i, j): returns false when the discs do not touch (n and the overlap are set either way).
-inline bool particle_pair_kinematics(const Particles& p, uint32_t i, uint32_t j, double dt, Vec2& n,
-                                     ContactKinematics& k) {
-  const PairSeparation sep = particle_pair_separation(p, i, j);
-  particle_pair_motion(p, i, j, dt, sep, n, k);
-  return sep.touching();
+// Kinematics of the pair (i, j): returns false when the discs do not touch (n and the overlap are set either way,
+// the motion only for touching pairs). The threaded contact pass and the analysis passes use it.
+inline bool particle_pair_kinematics(const Particles& p, uint32_t i, uint32_t j, double dt, Vec2& n, ContactKinematics& k) {
+  Vec2 d = p.pos[j] - p.pos[i];
+  double dist2 = d.squaredNorm();
+  double rsum = p.radius[i] + p.radius[j];
+  if (dist2 >= rsum * rsum) {
+    k.overlap = rsum - std::sqrt(dist2);
+    n = dist2 > 0 ? Vec2(d / std::sqrt(dist2)) : Vec2(1, 0);
+    return false;
+  }
+  double dist = std::sqrt(dist2);
+  n = dist > 0 ? Vec2(d / dist) : Vec2(1, 0);
+  k.overlap = rsum - dist;
+  particle_pair_motion(p, i, j, dt, n, k);
+  return true;
 }
 
 // Particle i against wall w: the wall is body j (no rotation, infinite mass), n points from particle to wall.

@@ -105,8 +105,13 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
   }
 
-  // One contact, the same for both passes: false when the pair does not interact; otherwise the force on j
-  // and the torques on i and j. A bond break is appended to `events`.
+  // One contact: false when the pair does not interact; otherwise the force on j and the torques on i and j. A
+  // bond break is appended to `events`. The two passes reach the same arithmetic by two code layouts, each the
+  // faster for its loop on the granular bench (scenarios/bench/compare_builds.sh, 2026-12-18): the serial pass
+  // with the pair's geometry forced inline and no square root for a pair that neither touches nor acts apart
+  // (0.041 → 0.028 µs per particle-step at one thread); the threaded pass, whose loop also tests owners and fills
+  // slots inside OpenMP's outlined body, with the plain kinematics left to the compiler (with the serial layout it
+  // ran at 7.0 ns per contact-step at two threads, against 5.4 with this one).
   static bool evaluate(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, double dt,
                        std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
     const detail::PairSeparation sep = detail::particle_pair_separation(p, i, j);
@@ -117,13 +122,31 @@ class ContactForces final : public ContactModel, public ContactProbe {
     Vec2 n;
     ContactKinematics k;
     detail::particle_pair_motion(p, i, j, dt, sep, n, k);
+    respond(p, i, j, st, pp, n, k, events, fj_vec, ti, tj);
+    return true;
+  }
+  static bool evaluate_threaded(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, double dt,
+                                std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
+    Vec2 n;
+    ContactKinematics k;
+    if (!detail::particle_pair_kinematics(p, i, j, dt, n, k)) {
+      if (!Law::acts_apart(st)) {
+        Law::separate(st);
+        return false;
+      }
+      detail::particle_pair_motion(p, i, j, dt, n, k);
+    }
+    respond(p, i, j, st, pp, n, k, events, fj_vec, ti, tj);
+    return true;
+  }
+  static void respond(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, const Vec2& n,
+                      const ContactKinematics& k, std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
     const ContactForce f = Law::force(k, st, pp);
     if constexpr (Law::breaks)
       if (f.broke != BreakMode::none) events.push_back(event(p, i, j, n, k, f));
     fj_vec = f.fn * n + f.fs * perp(n);
     ti = -k.ri * f.fs - f.moment;
     tj = -k.rj * f.fs + f.moment;
-    return true;
   }
 
   // One contiguous chunk of contacts per thread, each run like the serial pass; how the chunks are cut and why
@@ -153,7 +176,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
           const uint32_t i = fi[c], j = fj[c];
           Vec2 fj_vec;
           double ti, tj;
-          if (!evaluate(p, i, j, st[c], grouped ? params_of(c) : base, dt, chunk_events, fj_vec, ti, tj)) continue;
+          if (!evaluate_threaded(p, i, j, st[c], grouped ? params_of(c) : base, dt, chunk_events, fj_vec, ti, tj)) continue;
           if (owner[j] == t) {
             force[j] += fj_vec;
             torque[j] += tj;

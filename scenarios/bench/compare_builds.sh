@@ -17,7 +17,10 @@ for b in "$old" "$new"; do [ -x "$b" ] || { echo "$0: $b is not an executable" >
 command -v taskset >/dev/null || { echo "$0: taskset (util-linux) not found" >&2; exit 2; }
 
 us() {  # us BINARY SCENE CPUS THREADS: µs per particle-step of one bench run
-  taskset -c "$3" "$1" bench "$here/$2.yaml" --json --threads "$4" | sed -E 's/.*"us_per_particle_step": ([0-9.e+-]+).*/\1/'
+  local v
+  v=$(taskset -c "$3" "$1" bench "$here/$2.yaml" --json --threads "$4" | sed -E 's/.*"us_per_particle_step": ?([0-9.e+-]+).*/\1/')
+  [[ $v =~ ^[0-9.]+(e[+-]?[0-9]+)?$ ]] || { echo "$0: no us_per_particle_step from $1 bench $2" >&2; exit 1; }
+  echo "$v"
 }
 rows=()
 for ((k = 1; k <= rounds; k++)); do

@@ -10,7 +10,7 @@ command -v lmp >/dev/null || { echo "LAMMPS (lmp) not found: apt-get install lam
 rd=() lm=()
 for ((k = 0; k < rounds; k++)); do
   r=$("$build/rockdem" bench "$here/granular_10k.yaml" --json --threads 1)
-  rd+=($(sed -E 's/.*"us_per_particle_step": ([0-9.e+-]+).*/\1/' <<<"$r"))
+  rd+=($(sed -E 's/.*"us_per_particle_step": ?([0-9.e+-]+).*/\1/' <<<"$r"))
   loop=$(cd "$here/granular_10k" && OMP_NUM_THREADS=1 lmp -in lammps_sceneA.in -log none | sed -nE 's/^Loop time of ([0-9.e+-]+).*/\1/p')
   lm+=($(awk -v t="$loop" 'BEGIN { printf "%.6f", t * 1e6 / (10000 * 10000) }'))
   echo "round $((k + 1)): rockdem ${rd[-1]} us/particle-step, LAMMPS ${lm[-1]}"
