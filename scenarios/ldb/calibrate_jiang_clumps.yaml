@@ -5,6 +5,8 @@
 # inside the range where it keeps its physical meaning; every other key stays at its bound (rolling_factor 1,
 # R_r = M_p; rolling_residual 3, the broken strip's width as a flat contact). Points whose set breaks a
 # physical bound are refused by the runs and count as infeasible. The start is laws/jiang_bond_clumps.yaml.
+# Ten points, 2026-12-18 (scenarios/ldb/measured/calibrate_jiang_clumps/): the best, objective 33.1, gives up UCS
+# for the tensile strengths (UCS 99 MPa); no point reaches the granite's UCS with its tensile strengths.
 #   rockdem calibrate scenarios/ldb/calibrate_jiang_clumps.yaml --jobs 2
 calibrate: ldb_calibrate_jiang_clumps
 description: jiang_bond on two-disc clumps against the Lac du Bonnet suite
@@ -29,5 +31,5 @@ constraints:
   - {figure: broken_bond_fraction_at_half_peak, max: 0.02}
   - {figure: admissible, equals: true}
 algorithm: cobyla
-max_evals: 12
+max_evals: 10
 tolerance: 1.0e-3
