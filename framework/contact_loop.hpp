@@ -110,8 +110,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
   // faster for its loop on the granular bench (scenarios/bench/compare_builds.sh, 2026-12-18): the serial pass
   // with the pair's geometry forced inline and no square root for a pair that neither touches nor acts apart
   // (0.041 → 0.028 µs per particle-step at one thread); the threaded pass, whose loop also tests owners and fills
-  // slots inside OpenMP's outlined body, with the plain kinematics left to the compiler (with the serial layout it
-  // ran at 7.0 ns per contact-step at two threads, against 5.4 with this one).
+  // slots inside OpenMP's outlined body, with the plain kinematics (the serial layout: 7.0 ns per contact-step at 2 threads, this 5.4).
   static bool evaluate(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, double dt,
                        std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
     const detail::PairSeparation sep = detail::particle_pair_separation(p, i, j);
