@@ -28,6 +28,7 @@ namespace {
 struct DepositionSpec {
   double width, height, r_min, r_max, porosity, gravity, loose_fill, stress, equilibrium;
   int64_t max_steps;
+  bool fire;  // the installation of the stress settles by FIRE
 };
 
 class GravityDeposition final : public Packer {
@@ -70,7 +71,7 @@ class GravityDeposition final : public Packer {
        << " m tall, at rest after " << steps << " steps in a heap " << heap << " m tall";
     sim.log.line(os.str());
 
-    packing::install_stress(sim, ctx, progress, s_.stress, s_.equilibrium, uint64_t(s_.max_steps), "gravity_deposition");
+    packing::install_stress(sim, ctx, progress, s_.stress, s_.equilibrium, uint64_t(s_.max_steps), "gravity_deposition", s_.fire);
   }
 
   std::string describe() const override { return "gravity deposition"; }
@@ -96,11 +97,12 @@ void register_gravity_deposition(Catalog& c) {
   t.number("stress", units::stress, "isotropic stress the four walls install once the heap is at rest (gravity off)").above(0);
   t.number("equilibrium", units::none, "at rest when mean unbalanced / mean contact force is below this").def(1e-3).above(0).below(1);
   t.integer("max_steps", "limit on the steps of the deposition and of the installation").def(int64_t(3000000)).min(1);
+  packing::add_minimiser_key(t);
   c.packers.add({"gravity_deposition", "discs rained into the box under gravity, settled, then an isotropic stress installed", t,
                  [](const Params& p, const BuildContext&) -> std::unique_ptr<Packer> {
                    DepositionSpec s{p.num("width"), p.num("height"), p.num("r_min"), p.num("r_max"), p.num("porosity"),
                                     p.num("gravity"), p.num("loose_fill"), p.num("stress"), p.num("equilibrium"),
-                                    p.integer("max_steps")};
+                                    p.integer("max_steps"), packing::minimises_with_fire(p)};
                    if (s.r_max < s.r_min) p.node("r_max").fail("r_max must not be smaller than r_min");
                    if (2 * s.r_max >= std::min(s.width, s.height)) p.node("r_max").fail("discs do not fit in the box");
                    return std::make_unique<GravityDeposition>(s);

@@ -36,6 +36,7 @@ namespace {
 struct UcmSpec {
   double width, height, r_min, r_max, porosity, undercompaction, exponent, velocity, stress, equilibrium, loose_fill;
   int64_t layers, max_steps;
+  bool fire;  // the installation of the stress settles by FIRE
 };
 
 class MultiLayerUndercompaction final : public Packer {
@@ -112,7 +113,7 @@ class MultiLayerUndercompaction final : public Packer {
     sim.prepare();
 
     // The installation stress, held by all four walls until the assembly is at rest.
-    packing::install_stress(sim, ctx, progress, s_.stress, s_.equilibrium, uint64_t(s_.max_steps), "multi_layer_undercompaction");
+    packing::install_stress(sim, ctx, progress, s_.stress, s_.equilibrium, uint64_t(s_.max_steps), "multi_layer_undercompaction", s_.fire);
   }
 
   std::string describe() const override { return "multi-layer undercompaction"; }
@@ -147,11 +148,13 @@ void register_multi_layer_undercompaction(Catalog& c) {
   t.number("stress", units::stress, "isotropic stress the four walls install once every layer is built").above(0);
   t.number("equilibrium", units::none, "at rest when mean unbalanced / mean contact force is below this").def(1e-3).above(0).below(1);
   t.integer("max_steps", "limit on the steps of each rest after a compaction, and of the installation").def(int64_t(200000)).min(1);
+  packing::add_minimiser_key(t);
   c.packers.add({"multi_layer_undercompaction", "layers placed loose and compacted one by one, each undercompacted (UCM, Jiang et al. 2003)", t,
                  [](const Params& p, const BuildContext&) -> std::unique_ptr<Packer> {
                    UcmSpec s{p.num("width"), p.num("height"), p.num("r_min"), p.num("r_max"), p.num("porosity"),
                              p.num("undercompaction"), p.num("exponent"), p.num("velocity"), p.num("stress"),
-                             p.num("equilibrium"), p.num("loose_fill"), p.integer("layers"), p.integer("max_steps")};
+                             p.num("equilibrium"), p.num("loose_fill"), p.integer("layers"), p.integer("max_steps"),
+                             packing::minimises_with_fire(p)};
                    if (s.r_max < s.r_min) p.node("r_max").fail("r_max must not be smaller than r_min");
                    if (2 * s.r_max >= std::min(s.width, s.height / double(s.layers)))
                      p.node("r_max").fail("discs do not fit in a layer (height / layers)");

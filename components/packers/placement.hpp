@@ -125,6 +125,12 @@ inline std::unique_ptr<Controller> isotropic_servo(const BuildContext& ctx, doub
   return e->make(e->table.read(node), ctx);
 }
 
+// How a packer's consolidation at its installation stress settles: the `minimiser` key, the same in every packer.
+inline void add_minimiser_key(ParamTable& t) {
+  t.choice("minimiser", {"damped", "fire"}, "how the packing settles at `stress`: damped dynamics (local damping 0.7) or FIRE (framework/fire.hpp)").def("damped");
+}
+inline bool minimises_with_fire(const Params& p) { return p.str("minimiser") == "fire"; }
+
 // The packer's last phase: all four walls hold the installation stress until the assembly is at rest; the
 // log gives the porosity and the stresses reached.
 inline void install_stress(Simulation& sim, const BuildContext& ctx, Progress* progress, double stress, double equilibrium,

@@ -145,13 +145,13 @@ void register_radius_expansion(Catalog& c) {
   t.number("equilibrium", units::none, "settled when mean unbalanced / mean contact force is below this").def(1e-3).above(0).below(1);
   t.integer("growth_steps", "steps over which radii grow to full size").def(int64_t(2000)).min(1);
   t.integer("max_steps", "limit on the settling steps").def(int64_t(200000)).min(1);
-  t.choice("minimiser", {"damped", "fire"}, "how the packing settles at `stress`: damped dynamics (local damping 0.7) or FIRE (framework/fire.hpp)").def("damped");
+  packing::add_minimiser_key(t);
   c.packers.add({"radius_expansion", "random seeds grown to a porosity, settled at an isotropic stress", t,
                  [](const Params& p, const BuildContext&) -> std::unique_ptr<Packer> {
                    ExpansionSpec s{p.num("width"), p.num("height"), p.num("r_min"), p.num("r_max"),
                                    p.num("porosity"), p.num("stress"), p.num("equilibrium"),
                                    p.has("count") ? p.integer("count") : 0, p.integer("growth_steps"),
-                                   p.integer("max_steps"), p.str("minimiser") == "fire"};
+                                   p.integer("max_steps"), packing::minimises_with_fire(p)};
                    if (s.r_max < s.r_min) p.node("r_max").fail("r_max must not be smaller than r_min");
                    if (2 * s.r_max >= std::min(s.width, s.height)) p.node("r_max").fail("discs do not fit in the box");
                    return std::make_unique<RadiusExpansion>(s);
