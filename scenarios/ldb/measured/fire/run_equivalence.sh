@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# FIRE against damped dynamics for the packer's consolidation (`specimen.minimiser`), over packing seeds:
+# the specimen report's figures and the main job's (uniaxial.yaml on that specimen) for each.
+# Friction makes the static state path-dependent, so the check is equivalence within the seeds' spread.
+# Usage: scenarios/ldb/measured/fire/run_equivalence.sh [r_min r_max [seeds]]   (defaults: 0.6mm 0.996mm "1 2 3 4 5")
+# Writes equivalence_<r_min>.csv beside this script; work folders under ${TMPDIR:-/tmp}/rockdem_fire.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$here/../../../..
+rockdem=${ROCKDEM:-$root/build/rockdem}
+r_min=${1:-0.6mm} r_max=${2:-0.996mm} seeds=${3:-"1 2 3 4 5"}
+work=${TMPDIR:-/tmp}/rockdem_fire
+mkdir -p "$work"
+out=$here/equivalence_$r_min.csv
+echo "r_min,seed,minimiser,discs,pack_steps,pack_reached,install_steps,install_reached,genesis_seconds,porosity,coordination,floaters,locked_sxx,locked_syy,ucs,young_modulus,poisson_ratio" > "$out"
+for seed in $seeds; do
+  for m in damped fire; do
+    d=$work/${r_min}_${seed}_$m
+    rm -rf "$d" "$d.uniaxial"
+    start=$(date +%s.%N)
+    "$rockdem" run "$root/scenarios/ldb/specimen.yaml" --out "$d" --quiet --set seed=$seed --set vars.r_min=$r_min \
+      --set vars.r_max=$r_max --set specimen.minimiser=$m
+    seconds=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+    steps() { sed -nE "s/^phase $1: ended after ([0-9]+) steps \\(([^)]*)\\).*/\\1,\\2/p" "$d/log.txt" | sed 's/,equilibrium$/,yes/; s/,max_steps.*$/,no/'; }
+    "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --out "$d.uniaxial" --quiet \
+      --set "specimen={packer: load, file: $d/specimen.h5}"
+    /usr/bin/python3 - "$d" "$r_min" "$seed" "$m" "$(steps pack)" "$(steps install)" "$seconds" >> "$out" <<'PY'
+import json, sys
+d, r_min, seed, m, pack, install, seconds = sys.argv[1:]
+s = json.load(open(d + "/specimen.json"))
+r = json.load(open(d + ".uniaxial/report.json"))
+f = r.get("figures", r)
+print(",".join(str(x) for x in [r_min, seed, m, s["particles"], pack, install, seconds, s["porosity"], s["coordination"],
+                                s["floaters"], s["locked_in_stress"]["sxx"], s["locked_in_stress"]["syy"],
+                                f.get("ucs"), f.get("young_modulus"), f.get("poisson_ratio")]))
+PY
+    tail -1 "$out"
+  done
+done
