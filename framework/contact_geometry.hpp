@@ -12,9 +12,10 @@ namespace rockdem {
 
 namespace detail {
 
-// The hot contact pass calls these once per candidate pair. GCC stopped inlining them into the pass once the
-// translation unit that instantiates every law grew (ce88194), and the call cost the granular step 38 % at one
-// thread: they are forced inline.
+// The contact passes call these once per candidate pair. GCC stopped inlining the pair geometry into the serial
+// pass once the translation unit that instantiates every law grew (ce88194), and the call cost the granular step
+// 38 % at one thread: the pieces below are forced inline. particle_pair_kinematics, the threaded pass's, is not
+// (contact_loop.hpp says why).
 #define ROCKDEM_HOT_INLINE [[gnu::always_inline]] inline
 
 // The relative motion of the pair along n (for touching pairs, and for bonded pairs that act apart).
@@ -55,7 +56,9 @@ ROCKDEM_HOT_INLINE void particle_pair_motion(const Particles& p, uint32_t i, uin
 }
 
 // Kinematics of the pair (i, j): returns false when the discs do not touch (n and the overlap are set either way,
-// the motion only for touching pairs). The threaded contact pass and the analysis passes use it.
+// the motion only for touching pairs). The threaded contact pass and the analysis passes use it. It repeats the
+// separation and the normal rather than calling the pieces above: built from them, the threaded pass ran 4 %
+// slower on the granular bench at two threads (5.66 against 5.43 ns per contact-step, 2026-12-18).
 inline bool particle_pair_kinematics(const Particles& p, uint32_t i, uint32_t j, double dt, Vec2& n, ContactKinematics& k) {
   Vec2 d = p.pos[j] - p.pos[i];
   double dist2 = d.squaredNorm();

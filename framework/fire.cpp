@@ -49,10 +49,9 @@ inline void turn(Vec2& v, double& w, const Vec2& f, double t, uint8_t fixed, dou
 
 bool Fire::adjust(Particles& p, Clumps& cl, double& dt, int threads) {
   const int32_t* clump = p.clump.data();
-  const PowerSums discs = blocked_sums(long(p.size()), threads, [&](PowerSums& s, long i) {
+  PowerSums sums = blocked_sums(long(p.size()), threads, [&](PowerSums& s, long i) {
     if (clump[i] < 0) add_body(s, p.force[size_t(i)], p.vel[size_t(i)], p.torque[size_t(i)], p.omega[size_t(i)], p.fixed[size_t(i)]);
   });
-  PowerSums sums = discs;
   if (!cl.empty())
     sums.add(blocked_sums(long(cl.size()), threads, [&](PowerSums& s, long c) {
       add_body(s, cl.force[size_t(c)], cl.vel[size_t(c)], cl.torque[size_t(c)], cl.omega[size_t(c)], cl.fixed[size_t(c)]);

@@ -1,6 +1,7 @@
 #pragma once
 // FIRE, the fast inertial relaxation engine (Bitzek, Koskinen, Gähler, Moseler & Gumbsch 2006, Phys. Rev. Lett.
-// 97:170201; the parameters of FIRE 2.0, Guénolé et al. 2020, Comput. Mater. Sci. 175:109584), for the phases
+// 97:170201, with its parameters; FIRE 2.0's α₀ = 0.25 and N_delay = 20, Guénolé et al. 2020, Comput. Mater. Sci.
+// 175:109584, settled the 3,308-disc specimen's installation more slowly, 2026-12-18), for the phases
 // that only need a static state: packing, installation stress, floaters, confinement. Damped dynamics (Cundall's
 // local damping) slows every mode by the same factor, so the long waves of a large specimen take a time that
 // grows with its size squared; FIRE keeps the inertia of a downhill motion, turns the velocity toward the force,

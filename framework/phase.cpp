@@ -79,7 +79,6 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
   const double saved_damping = scene.local_damping;
   if (phase.fire) scene.local_damping = 0;  // FIRE is the dissipation: its velocity resets and turns
   if (phase.local_damping) scene.local_damping = *phase.local_damping;
-  const bool fire_phase = phase.fire;
 
   if (resume && phase.script)
     throw ConfigError("phase " + phase.name + ": a phase driven by a Lua script cannot be resumed from a checkpoint "
@@ -88,12 +87,12 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     sim.begin_phase();
     for (auto& mod : phase.modifiers) mod->apply(sim);
     for (Controller* c : controllers) c->begin(scene);
-    if (fire_phase) sim.fire.emplace(scene.dt);
+    if (phase.fire) sim.fire.emplace(scene.dt);
   } else {
     sim.invalidate_neighbors();  // the saved time step stays; only the candidate lists are rebuilt
     for (size_t k = 0; k < controllers.size(); ++k)
       controllers[k]->resume(scene, k < resume->controller_state.size() ? resume->controller_state[k] : std::vector<double>{});
-    if (fire_phase) {
+    if (phase.fire) {
       sim.fire.emplace(scene.dt);
       sim.fire->resume(resume->fire_state);
     }

@@ -121,10 +121,11 @@ void Simulation::step(const std::vector<Controller*>& controllers) {
     w.a += d;
     w.b += d;
   }
-  if (fire) fire->adjust(p, scene.clumps, scene.dt, threads);
   max_disp2_ = ms.max_disp2;
   scene.time += scene.dt;
   ++scene.step;
+  // After the clock: FIRE sets the next step's dt, and this step advanced the time by the dt it integrated with.
+  if (fire) fire->adjust(p, scene.clumps, scene.dt, threads);
   stage_times_[3].seconds += seconds_since(t3);
 
   // A stable explicit step moves no particle by more than a small fraction of its radius; long before the
