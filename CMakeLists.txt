@@ -73,9 +73,20 @@ file(GENERATE OUTPUT $<TARGET_FILE_DIR:rockdem>/${ROCKDEM_BUILD_TREE_MARKER} CON
 
 # `cmake --install build [--prefix P]`: the program, what it reads at run time, and the documentation.
 install(TARGETS rockdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY scenarios lua DESTINATION ${ROCKDEM_DATA_INSTALL_DIR})
-foreach(doc README.md framework/README.md contact_laws/README.md contact_laws/PARAMETERS.md
-            components/PARAMETERS.md components/analysis/CRACKS.md)
+# The folder pages of scenarios/ and lua/ are documentation: they go with the other pages, below, where the
+# links between them resolve, and not into the data folder, where their links to the other pages would not.
+install(DIRECTORY scenarios lua DESTINATION ${ROCKDEM_DATA_INSTALL_DIR}
+        REGEX "/(scenarios/[a-z_]+|lua)/README\\.md$" EXCLUDE)
+# The README and every page it leads to (and the picture it shows), each at its path relative to the README, so
+# that every relative link resolves in PREFIX/share/doc/rockdem as in the source tree (install/installed_run.sh
+# checks it there with tests/structure/markdown_links.py). A new page linked from these joins the list.
+foreach(doc README.md framework/README.md framework/RUN_FOLDER.md framework/cli/README.md
+            contact_laws/README.md contact_laws/PARAMETERS.md
+            components/README.md components/PARAMETERS.md components/analysis/CRACKS.md lua/README.md
+            scenarios/ldb/README.md scenarios/ldb/measured/README.md scenarios/ldb/measured/clumps/README.md
+            scenarios/flaws/README.md scenarios/bench/README.md scenarios/bench/granular_10k/SOURCE.md
+            tests/README.md tests/verification/README.md
+            scenarios/flaws/measured/double_flaw_sweep/cracks_parallel_bond_75deg_seed2.svg)
   get_filename_component(doc_dir ${doc} DIRECTORY)
   install(FILES ${doc} DESTINATION ${CMAKE_INSTALL_DOCDIR}/${doc_dir})
 endforeach()

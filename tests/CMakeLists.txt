@@ -37,8 +37,13 @@ set_tests_properties("structure: a contact law without strain_energy fails to bu
                      PROPERTIES PASS_REGULAR_EXPRESSION "required expression [^ ]*L::strain_energy" LABELS structure)
 add_test(NAME "structure: the same law with strain_energy builds"
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target compile_fail_law_complete)
+# Every relative link of every tracked Markdown file names a file or folder that exists, and an anchor a heading
+# of the page it points into (the installed documentation is checked the same way by install/installed_run.sh).
+add_test(NAME "structure: every relative link in the Markdown files resolves, anchors included"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/structure/markdown_links.py ${CMAKE_SOURCE_DIR})
 set_tests_properties("structure: every include points down a layer, no source over 500 lines"
-                     "structure: the same law with strain_energy builds" PROPERTIES LABELS structure)
+                     "structure: the same law with strain_energy builds"
+                     "structure: every relative link in the Markdown files resolves, anchors included" PROPERTIES LABELS structure)
 
 # Fuzz targets (clang's libFuzzer): configure with clang and -DROCKDEM_FUZZ=ON; .ci/sanitize runs them.
 if(ROCKDEM_FUZZ)
@@ -53,21 +58,21 @@ endif()
 
 # The run folder read from Python (Debian's python3-meshio, -h5py, -pandas, -matplotlib under /usr/bin/python3):
 # one small bonded uniaxial run with the xdmf recorder, then its series through meshio against run.h5, and the
-# README's example on it.
+# Python example of the run folder's page (framework/RUN_FOLDER.md) on it, with that page's HDF5 layout.
 set(python_run ${CMAKE_CURRENT_BINARY_DIR}/python_xdmf_run)
 add_test(NAME "python: the small bonded uniaxial run with the xdmf recorder"
          COMMAND $<TARGET_FILE:rockdem> run ${CMAKE_CURRENT_SOURCE_DIR}/python/xdmf_uniaxial.yaml --quiet --out ${python_run})
 set_tests_properties("python: the small bonded uniaxial run with the xdmf recorder" PROPERTIES FIXTURES_SETUP python_run)
 add_test(NAME "python: meshio reads the xdmf series, equal to run.h5 and series.csv"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_xdmf.py ${python_run})
-add_test(NAME "python: the README's example draws its figure, and its HDF5 layout is the files'"
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_readme.py ${CMAKE_SOURCE_DIR}/README.md ${python_run})
+add_test(NAME "python: framework/RUN_FOLDER.md's example draws its figure, and its HDF5 layout is the files'"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_readme.py ${CMAKE_SOURCE_DIR}/framework/RUN_FOLDER.md ${python_run})
 set_tests_properties("python: meshio reads the xdmf series, equal to run.h5 and series.csv"
-                     "python: the README's example draws its figure, and its HDF5 layout is the files'"
+                     "python: framework/RUN_FOLDER.md's example draws its figure, and its HDF5 layout is the files'"
                      PROPERTIES FIXTURES_REQUIRED python_run)
 set_tests_properties("python: the small bonded uniaxial run with the xdmf recorder"
                      "python: meshio reads the xdmf series, equal to run.h5 and series.csv"
-                     "python: the README's example draws its figure, and its HDF5 layout is the files'"
+                     "python: framework/RUN_FOLDER.md's example draws its figure, and its HDF5 layout is the files'"
                      PROPERTIES LABELS python)
 # A small clump run with the xdmf recorder: its frames through meshio (clump field, rigid members) against run.h5.
 set(python_clump_run ${CMAKE_CURRENT_BINARY_DIR}/python_xdmf_clump_run)

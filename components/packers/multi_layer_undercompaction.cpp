@@ -5,7 +5,7 @@
 // than the final specimen by its undercompaction U_k, so that the layers below, recompacted by those above,
 // end at the density of the upper ones.
 //
-// This project's specification (the paper's own nonlinear criterion could not be read; see the README):
+// This project's specification (the paper's own nonlinear criterion could not be read; see scenarios/ldb/README.md, Specimen genesis):
 // height-based, as Ladd (1978) defines undercompaction,
 //   H_k = (A_1 + … + A_{k−1} + A_k·(1 + U_k)) / ((1 − n)·W),   U_k = U·((N − k)/(N − 1))^p,
 // where A_i is the solid area of layer i, n the target porosity, W the width, U the undercompaction of the

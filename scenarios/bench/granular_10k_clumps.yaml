@@ -2,7 +2,7 @@
 # clump of two overlapping discs of its area (aspect ratio 1.5, 20,000 member discs), grown in place for 2,000
 # steps, then the top platen moves down at 0.05 for 10,000 steps. Masses by area (mass_model disc, as clumps
 # need). Its cost per member-disc step is compared with granular_10k_disc_mass.yaml, the same scene of free
-# discs with the same mass model (README, speed: `rockdem bench` on both).
+# discs with the same mass model (scenarios/bench/README.md, Speed: `rockdem bench` on both).
 name: granular_10k_clumps
 seed: 1
 thickness: 1

@@ -1,7 +1,7 @@
 # Calibration of the admissible jiang_bond (laws/jiang_bond_admissible.yaml) to Lac du Bonnet granite, over five
 # seeds, with the constraints of a sound bonded specimen. The free keys are the bond's tensile strength, its
 # stiffness, kn/ks, and the share of touching pairs left unbonded at installation (interlocking option (c) of
-# the README); rolling_factor stays at its physical bound, 1 (R_r = M_p), where the first trials put it.
+# scenarios/ldb/README.md, What the calibration reaches); rolling_factor stays at its physical bound, 1 (R_r = M_p), where the first trials put it.
 # Points whose set breaks a physical bound are refused by the runs and count as infeasible. The start is the
 # best point of the first search (σ_t 130 → 215 MPa, kn/ks 1.5 → 2), which ran with the suite's earlier
 # Brazilian test (the carved disc); this search is against the suite's Brazilian test now.

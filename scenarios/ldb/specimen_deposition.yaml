@@ -1,4 +1,4 @@
-# The Lac du Bonnet box packed by gravity deposition, for comparing the homogeneity of the packers (README,
+# The Lac du Bonnet box packed by gravity deposition, for comparing the homogeneity of the packers (scenarios/ldb/README.md,
 # Specimen genesis): the discs rained in under an amplified gravity (2000 m/s^2, so that they settle in about a
 # million steps; the weight only orders the deposit), the top wall brought down onto the heap, then
 # the 0.1 MPa installation stress with gravity off.

@@ -1,5 +1,5 @@
 # The Lac du Bonnet box packed by multi-layer undercompaction (Jiang, Konrad & Leroueil 2003) instead of radius
-# expansion, for comparing the homogeneity of the packers (README, Specimen genesis): five layers, the first
+# expansion, for comparing the homogeneity of the packers (scenarios/ldb/README.md, Specimen genesis): five layers, the first
 # undercompacted by 10 %, a nonlinear schedule (exponent 2), the target porosity the radius-expansion
 # specimen ends at, then the 0.1 MPa installation stress. `--set specimen.layers=1` is the single-layer
 # compaction of the same box. Its specimen.json is the comparison; load it like specimen.yaml to test it.

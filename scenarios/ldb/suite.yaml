@@ -4,7 +4,7 @@
 #   rockdem compare scenarios/ldb/suite.yaml --laws jiang_bond,parallel_bond
 # The tests share the specimens of specimen.yaml and specimen_disc_circle.yaml, built once in the suite's folder.
 # The Brazilian test loads a disc packed against its circle through the ISRM's curved jaws: a disc carved from
-# the square specimen has a rim rough on the scale of a disc and is loaded off its axis (README, the Brazilian
+# the square specimen has a rim rough on the scale of a disc and is loaded off its axis (scenarios/ldb/README.md, the Brazilian
 # test; until 2026-12-15 the suite used brazilian.yaml, the carved disc between flat platens).
 # φ and c are fitted to the peaks of the uniaxial and the three biaxial tests.
 suite: ldb_suite

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""The README's Python example, run as the README prints it on a run folder: it must draw its figure. And the
-README's HDF5 layout must stay true: every dataset and attribute of run.h5 and of an xdmf frame is named there,
-and every dataset it names exists.
+"""The run folder page's Python example (framework/RUN_FOLDER.md; it was the README's), run as the page prints it
+on a run folder: it must draw its figure. And the page's HDF5 layout, its section "## The run folder", must stay
+true: every dataset and attribute of run.h5 and of an xdmf frame is named there, and every dataset it names exists.
 
-Usage: test_readme.py README RUN_FOLDER (made by tests/python/xdmf_uniaxial.yaml)."""
+Usage: test_readme.py PAGE RUN_FOLDER (PAGE: framework/RUN_FOLDER.md; RUN_FOLDER made by
+tests/python/xdmf_uniaxial.yaml)."""
 import pathlib
 import re
 import subprocess
@@ -22,7 +23,7 @@ def expect(condition, message):
 
 
 found = re.search(r"<!-- python example: begin -->\n```python\n(.*?)```\n<!-- python example: end -->", text, re.S)
-expect(found, "no python example between the markers in the README")
+expect(found, f"no python example between the markers in {readme}")
 figure = run / "summary.png"
 figure.unlink(missing_ok=True)
 with tempfile.TemporaryDirectory() as tmp:
@@ -60,9 +61,9 @@ for path in (run / "run.h5", frame):
     datasets |= d
     attributes |= a
 missing = sorted(d for d in datasets if d not in quoted) + sorted(a for a in attributes if a not in quoted)
-expect(not missing, "the README's layout does not name " + ", ".join(missing))
+expect(not missing, f"the layout in {readme} does not name " + ", ".join(missing))
 groups = {d.split("/")[0] for d in datasets} - {"flaws"}  # this run has no flaws
 documented = {q for q in quoted if re.fullmatch(r"\w+/\w+", q) and q.split("/")[0] in groups}
 stale = sorted(documented - datasets)
-expect(not stale, "the README names datasets that are not written: " + ", ".join(stale))
+expect(not stale, f"{readme} names datasets that are not written: " + ", ".join(stale))
 print(f"ok: the example drew {figure.stat().st_size} bytes; {len(datasets)} datasets, {len(attributes)} attributes named")

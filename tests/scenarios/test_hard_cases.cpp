@@ -1,5 +1,5 @@
 // Hard cases: each either stays accurate within a stated bound, or stops at once with exit status 1 (or is
-// refused with 2) and a diagnosis that names the cause and the fix. The README's hard-case table lists them.
+// refused with 2) and a diagnosis that names the cause and the fix. scenarios/bench/README.md's hard-case table lists them.
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>

@@ -182,8 +182,8 @@ TEST_CASE("list: every registered component prints its parameter table", "[cli]"
   CHECK_THAT(r.output, Catch::Contains("| friction | Coulomb friction coefficient μ | - | 0.5 | >= 0 |"));
 }
 
-TEST_CASE("docs: the README's table names every registered component", "[docs]") {
-  const std::string readme = test::read_text(std::string(ROCKDEM_TESTS_DIR) + "/../README.md");
+TEST_CASE("docs: components/README.md's table names every registered component", "[docs]") {
+  const std::string readme = test::read_text(std::string(ROCKDEM_TESTS_DIR) + "/../components/README.md");
   const Catalog& c = Catalog::get();
   auto check = [&](const auto& reg) {
     for (const auto& e : reg.entries) {

@@ -7,7 +7,7 @@
 # This file (σ_t rounded to 215.1 MPa), mean ± sd over seeds 1–5: E 76.8 ± 1.5 GPa, ν 0.32 ± 0.02, UCS 103 ± 5 MPa,
 # Brazilian 11.2 ± 2.2 MPa, direct tension 8.0 ± 2.1 MPa, φ 55.9 ± 2.0°, σ_cd/UCS 0.85 (the search's own point:
 # UCS 109 ± 7 MPa). The UCS is half the granite's: no admissible point
-# of the search reached more than about 14 × its own direct tensile strength (the README says which bound binds).
+# of the search reached more than about 14 × its own direct tensile strength (scenarios/ldb/README.md says which bound binds).
 # The search ran with the suite's Brazilian test of then, the carved disc (loaded off its axis); on the suite's
 # test now, the disc packed against its circle in the ISRM jaws, this file's Brazilian is 14.5 ± 1.5 MPa and the
 # search's objective 39.7 instead of 26.5. A second search against the suite now, from this set (the same command;

@@ -5,7 +5,7 @@
 # What it gives on the shipped specimens (r_min 0.6 mm, scenarios/ldb/suite.yaml, seed 1): E 69.6 GPa, ν 0.68,
 # UCS 214 MPa, σ_ci/UCS 0.50, Brazilian 8.6 MPa, direct tension 9.9 MPa, φ 51.7°, c 37.8 MPa, σc/σt 25.0
 # (Brazilian) and 21.7 (direct). In band: E, UCS, σ_ci/UCS, Brazilian, σc/σt. Out: ν and the direct tensile
-# strength (early lateral damage; see the README), φ (7° short). The UCS moves ±14 % with the seed.
+# strength (early lateral damage), φ (7° short). The UCS moves ±14 % with the seed.
 description: jiang_bond (log envelope), the earlier calibration, outside the physical bounds of its bonds
 contact_law:
   # Outside the physical bounds of its bonds (contact_laws/README.md §4): kept to reproduce the earlier

@@ -2,7 +2,7 @@
 # linear instead of a logarithmic normal-force dependence, calibrated the same way (coordinate search, discs
 # r_min 0.6 mm). What it gives on the shipped specimens (seed 1): E 72.4 GPa, ν 0.92, UCS 209 MPa, σ_ci/UCS
 # 0.47, Brazilian 9.2 MPa, direct tension 7.1 MPa, φ 53.1°, c 37.9 MPa, σc/σt 22.6 (Brazilian) and 29.4
-# (direct). Out of band: ν (early lateral damage, see the README) and φ (5.9° short). Seeds 2–4 give UCS
+# (direct). Out of band: ν (early lateral damage) and φ (5.9° short). Seeds 2–4 give UCS
 # 193–219 MPa and E 42–67 GPa: E is measured where the damage has begun, so it scatters.
 description: jiang_bond (Mohr–Coulomb envelope) calibrated to Lac du Bonnet granite
 contact_law:

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Mean ± sd per (specimen or variant, law) of clumps.csv, variants.csv and shapes.csv, as the table of README.md."""
+"""Mean ± sd per (specimen or variant, law) of clumps.csv, variants.csv and shapes.csv, as the first table of this folder's README.md."""
 import csv, statistics, sys, os
 here = os.path.dirname(os.path.abspath(__file__))
 rows = []
