@@ -99,6 +99,15 @@ bool figure_from_target(const YAML::Node& t, Figure& f) {
   return f.band > 0 && std::isfinite(f.band);
 }
 
+// A Brazilian disc that did not split through its centre (no break within D/4 of it: it failed under a jaw or a
+// platen) has no tensile strength by 2P/(πDt), as an invalid lab test has none; its seed counts as not measured.
+// (Without this, a calibration's best point had one seed's 2.6 MPa from a disc that lost one bond: 2026-12-23.)
+namespace {
+bool invalid_brazilian(const std::map<std::string, double>& seed, const std::string& name) {
+  return name == "brazilian_strength" && seed.count("brazilian_split") && seed.at("brazilian_split") == 0;
+}
+}  // namespace
+
 void score(const Spec& s, const std::vector<std::map<std::string, double>>& seeds, Evaluation& e) {
   std::set<std::string> names;
   for (const auto& m : seeds)
@@ -108,7 +117,7 @@ void score(const Spec& s, const std::vector<std::map<std::string, double>>& seed
   for (const auto& name : names) {
     std::vector<double> v;
     for (const auto& m : seeds)
-      if (const double x = figure_value(m, name); std::isfinite(x)) v.push_back(x);
+      if (const double x = figure_value(m, name); std::isfinite(x) && !invalid_brazilian(m, name)) v.push_back(x);
     double mean = std::nan(""), sd = std::nan("");
     if (!v.empty()) {
       mean = 0;

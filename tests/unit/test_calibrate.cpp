@@ -79,6 +79,27 @@ TEST_CASE("calibrate: an objective figure missing from a seed makes the point in
   CHECK_THAT(e.reason, Catch::Contains("young_modulus"));
 }
 
+TEST_CASE("calibrate: a Brazilian disc that did not split through its centre is a seed not measured", "[calibrate]") {
+  Spec s = synthetic();
+  s.constraints.clear();
+  s.figures.push_back({"brazilian_strength", 1, 9.3e6, 1.395e6, false});
+  std::vector<std::map<std::string, double>> seeds = {
+      {{"ucs", 200e6}, {"young_modulus", 69e9}, {"ucs_to_tensile_ratio", 20}, {"brazilian_strength", 9.3e6}, {"brazilian_split", 1}},
+      {{"ucs", 200e6}, {"young_modulus", 69e9}, {"ucs_to_tensile_ratio", 20}, {"brazilian_strength", 9.3e6}, {"brazilian_split", 1}}};
+  Evaluation valid;
+  score(s, seeds, valid);
+  CHECK(valid.feasible);
+  CHECK(valid.objective == Approx(0.0));
+  // The second disc failed under a jaw at 2.6 MPa: not a tensile strength, so not averaged in; the point lacks it.
+  seeds[1]["brazilian_strength"] = 2.6e6;
+  seeds[1]["brazilian_split"] = 0;
+  Evaluation e;
+  score(s, seeds, e);
+  CHECK(e.mean["brazilian_strength"] == Approx(9.3e6));
+  CHECK_FALSE(e.feasible);
+  CHECK_THAT(e.reason, Catch::Contains("brazilian_strength not measured in every seed"));
+}
+
 TEST_CASE("calibrate: bands from the targets file: relative, absolute, range, minimum, and none without one", "[calibrate]") {
   const YAML::Node t = YAML::Load(
       "{ucs: {value: 200.0e6, tolerance: 0.1, relative: true}, nu: {value: 0.26, tolerance: 0.05, relative: false},"
