@@ -26,6 +26,9 @@ struct Flaw {
     const double t = std::clamp((x - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
     return (x - (a + t * ab)).norm();
   }
+  // Distance from x to the round end of the slot at tip k (0 inside it): the outline a crack from that tip leaves,
+  // aperture/2 beyond the tip point, so that a tip zone measured from it is the same zone at any disc size.
+  double distance_to_tip(int k, const Vec2& x) const { return std::max(0.0, (x - tip(k)).norm() - 0.5 * aperture); }
   // Distance from x to the slot's outline (0 inside the slot).
   double distance(const Vec2& x) const { return std::max(0.0, distance_to_line(x) - 0.5 * aperture); }
   // Whether the segment p–q crosses the flaw's line (for a closed flaw: whether a contact lies across it).

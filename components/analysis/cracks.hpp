@@ -79,6 +79,18 @@ struct CrackReport {
   std::vector<Coalescence> coalescences;  // in the order they happened
 };
 
+// The options of a specimen whose mean disc diameter is d̄, every distance given in disc diameters (CRACKS.md, "In
+// a run"): the report recorder's, and what keeps a crack's name the same at any resolution (tests/unit/test_cracks.cpp).
+inline CrackOptions crack_options_in_diameters(double mean_diameter, double link_diameters, double tip_radius_diameters,
+                                               double touch_diameters, size_t min_size) {
+  CrackOptions o;
+  o.link_distance = link_diameters * mean_diameter;
+  o.tip_radius = tip_radius_diameters * mean_diameter;
+  o.touch_distance = touch_diameters * mean_diameter;
+  o.min_size = min_size;
+  return o;
+}
+
 // `micro` must be in time order (as the break log is).
 CrackReport analyse_cracks(const std::vector<MicroCrack>& micro, const std::vector<Flaw>& flaws, const CrackOptions& o);
 

@@ -128,11 +128,8 @@ void crack_section(Json& json, std::ostringstream& md, const Simulation& sim, co
     micro.push_back(m);
     micro_time.push_back(e.time);
   }
-  analysis::CrackOptions opt;
-  opt.link_distance = s.link_diameters * in.mean_diameter;
-  opt.min_size = s.min_size;
-  opt.tip_radius = s.tip_radius_diameters * in.mean_diameter;
-  opt.touch_distance = s.touch_diameters * in.mean_diameter;
+  const analysis::CrackOptions opt = analysis::crack_options_in_diameters(in.mean_diameter, s.link_diameters, s.tip_radius_diameters,
+                                                                          s.touch_diameters, s.min_size);
   const analysis::CrackReport rep = analysis::analyse_cracks(micro, flaws, opt);
 
   std::vector<std::pair<uint32_t, uint32_t>> intact;

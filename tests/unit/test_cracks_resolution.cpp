@@ -1,0 +1,110 @@
+// The crack classification does not depend on the resolution (components/analysis/CRACKS.md): the same physical
+// crack, built as a disc assembly breaks it at the mean disc diameters of the Lac du Bonnet specimen at ~830,
+// ~3,300 and ~13,000 discs, is named the same at each, with the report recorder's options in disc diameters.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "components/analysis/cracks.hpp"
+#include "framework/random.hpp"
+
+using namespace rockdem;
+using namespace rockdem::analysis;
+
+namespace {
+
+constexpr double mm = 1e-3;
+
+// Mean disc diameters of specimen.yaml at r_min 0.6, 0.3 and 0.15 mm: radii uniform in [r_min, 1.66 r_min], so
+// d̄ = 2.66 r_min (827, 3,308 and 13,230 discs).
+constexpr double diameters[] = {2.66 * 0.6 * mm, 2.66 * 0.3 * mm, 2.66 * 0.15 * mm};
+
+Vec2 at_degrees(double d) { return Vec2(std::cos(d * std::numbers::pi / 180), std::sin(d * std::numbers::pi / 180)); }
+
+// A crack `length` long from `from` along `direction` as an assembly of discs of diameter d breaks it: one break per
+// disc along the path, each a disc from the last (sharing a disc with it), its point off the line by up to d/3.
+std::vector<MicroCrack> crack_path(const Vec2& from, const Vec2& direction, double length, double d, uint64_t first_step,
+                                   uint32_t first_disc, BreakMode mode, uint64_t seed) {
+  Random rng(seed);
+  const Vec2 across(-direction.y(), direction.x());
+  std::vector<MicroCrack> out;
+  const size_t count = size_t(std::lround(length / d));
+  for (size_t k = 0; k < count; ++k) {
+    MicroCrack m;
+    m.step = first_step + k;
+    m.stress = 1e6 * double(m.step);
+    m.i = first_disc + uint32_t(k), m.j = first_disc + uint32_t(k) + 1;
+    m.point = from + (double(k) + 0.5) * d * direction + rng.uniform(-d / 3, d / 3) * across;
+    m.normal = across;
+    m.mode = mode;
+    m.size = d;
+    out.push_back(m);
+  }
+  return out;
+}
+
+// The options of the report recorder's defaults (crack_link 1.5, crack_tip_radius 3, touch 1 d̄, crack_min_size 5).
+CrackOptions options(double d) { return crack_options_in_diameters(d, 1.5, 3, 1, 5); }
+
+// The shipped flaw: 10 mm long, 2 mm aperture (scenarios/flaws/single_flaw.yaml), at `degrees` from the horizontal.
+Flaw flaw_at(double degrees, const Vec2& centre = Vec2::Zero()) {
+  Flaw f;
+  f.name = "flaw";
+  f.length = 10 * mm, f.aperture = 2 * mm, f.angle = degrees * std::numbers::pi / 180, f.centre = centre;
+  return f;
+}
+
+// The first crack from just outside a tip's round end: where a disc of the assembly next to the slot breaks.
+Crack from_tip(const Flaw& f, int tip, double direction_degrees, BreakMode mode, double d) {
+  const Vec2 dir = at_degrees(direction_degrees);
+  const CrackReport r = analyse_cracks(crack_path(f.tip(tip) + 0.5 * f.aperture * dir, dir, 8 * mm, d, 1, 0, mode, 7), {f}, options(d));
+  REQUIRE(r.cracks.size() == 1);
+  return r.cracks[0];
+}
+
+}  // namespace
+
+TEST_CASE("cracks: a crack is named the same at ~830, ~3,300 and ~13,000 discs", "[cracks]") {
+  const Flaw f = flaw_at(45);
+  for (const double d : diameters) {
+    INFO("mean disc diameter " << d / mm << " mm");
+    const Crack wing = from_tip(f, 1, 90, BreakMode::tension, d);
+    CHECK(wing.origin == "tip");
+    CHECK(wing.origin_tip == 1);
+    CHECK(wing.type == "wing");
+    CHECK(from_tip(f, 1, -90, BreakMode::tension, d).type == "anti-wing");
+    CHECK(from_tip(f, 0, -90, BreakMode::tension, d).type == "wing");
+    CHECK(from_tip(f, 1, 50, BreakMode::shear, d).type == "coplanar secondary");
+    CHECK(from_tip(f, 1, -15, BreakMode::shear, d).type == "oblique secondary");
+    // A vertical tensile crack 8 mm beside the flaw's centre is far from it.
+    const CrackReport far = analyse_cracks(crack_path(Vec2(8 * mm, -4 * mm), at_degrees(90), 8 * mm, d, 1, 0, BreakMode::tension, 3),
+                                           {f}, options(d));
+    REQUIRE(far.cracks.size() == 1);
+    CHECK(far.cracks[0].type == "far-field tensile");
+  }
+}
+
+TEST_CASE("cracks: two flaws bridged tip to tip coalesce alike at every resolution", "[cracks]") {
+  // Two horizontal flaws with their inner tips 8 mm apart; a tensile bridge grows from both inner tips' round
+  // ends and meets in the middle.
+  const Flaw left = flaw_at(0, Vec2(-9 * mm, 0)), right = flaw_at(0, Vec2(9 * mm, 0));
+  for (const double d : diameters) {
+    INFO("mean disc diameter " << d / mm << " mm");
+    const double gap = (right.tip(0) - left.tip(1)).norm() - left.aperture;  // between the round ends
+    auto bridge = crack_path(left.tip(1) + Vec2(0.5 * left.aperture, 0), at_degrees(0), gap, d, 0, 0, BreakMode::tension, 11);
+    const size_t n = bridge.size();
+    for (size_t t = 0; t < n; ++t) {  // from both ends inwards
+      const size_t k = t % 2 == 0 ? t / 2 : n - 1 - t / 2;
+      bridge[k].step = 10 + t, bridge[k].stress = 1e6 * double(t);
+    }
+    std::stable_sort(bridge.begin(), bridge.end(), [](const MicroCrack& a, const MicroCrack& b) { return a.step < b.step; });
+    const CrackReport r = analyse_cracks(bridge, {left, right}, options(d));
+    REQUIRE(r.coalescences.size() == 1);
+    CHECK(r.coalescences[0].category() == "tensile, tip-tip");
+    CHECK(r.coalescences[0].step == 10 + n - 1);  // the break that closed the bridge
+  }
+}
