@@ -56,6 +56,11 @@ if(ROCKDEM_FUZZ)
   target_compile_definitions(fuzz_lua PRIVATE ROCKDEM_FUZZ_LUA)
 endif()
 
+# The tutorial (scenarios/tutorial/README.md): every command as printed, in a folder laid out like the repository's top.
+add_test(NAME "scenarios: every command of the tutorial runs as printed"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tutorial/run_tutorial.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:rockdem>)
+set_tests_properties("scenarios: every command of the tutorial runs as printed" PROPERTIES LABELS scenarios)
+
 # The run folder read from Python (Debian's python3-meshio, -h5py, -pandas, -matplotlib under /usr/bin/python3):
 # one small bonded uniaxial run with the xdmf recorder, then its series through meshio against run.h5, and the
 # Python example of the run folder's page (framework/RUN_FOLDER.md) on it, with that page's HDF5 layout.
