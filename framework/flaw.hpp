@@ -26,9 +26,18 @@ struct Flaw {
     const double t = std::clamp((x - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
     return (x - (a + t * ab)).norm();
   }
-  // Distance from x to the round end of the slot at tip k (0 inside it): the outline a crack from that tip leaves,
-  // aperture/2 beyond the tip point, so that a tip zone measured from it is the same zone at any disc size.
+  // Distance from x to the circle of the slot's round end at tip k (0 inside that circle): a crack from the tip
+  // leaves that outline, aperture/2 beyond the tip point on the centre line.
   double distance_to_tip(int k, const Vec2& x) const { return std::max(0.0, (x - tip(k)).norm() - 0.5 * aperture); }
+  // Whether x is in the zone of tip k: within `radius` of the round end, and no more than `radius` back along the
+  // slot from the tip point. Measured from the round end, the zone holds the first breaks of a tip crack however
+  // small the discs (from the tip point, at 0.4 mm discs a 3-diameter zone ended 0.2 mm beyond the round end of a
+  // 2 mm slot, short of them); held to `radius` back along the slot, it reaches no further along the faces than a
+  // zone round the tip point did, so that a crack from mid-face stays a face crack.
+  bool in_tip_zone(int k, const Vec2& x, double radius) const {
+    const Vec2 outward = (k == 0 ? -1.0 : 1.0) * direction();
+    return distance_to_tip(k, x) <= radius && (x - tip(k)).dot(outward) >= -radius;
+  }
   // Distance from x to the slot's outline (0 inside the slot).
   double distance(const Vec2& x) const { return std::max(0.0, distance_to_line(x) - 0.5 * aperture); }
   // Whether the segment p–q crosses the flaw's line (for a closed flaw: whether a contact lies across it).

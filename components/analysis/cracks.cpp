@@ -185,16 +185,17 @@ std::string mode_of(const std::vector<MicroCrack>& micro, const std::vector<size
   return tensile_index / double(tensile) < shear_index / double(shear) ? "tensile-shear" : "shear-tensile";
 }
 
-// Where the crack started: at a tip (the nearest tip of any flaw, within the tip radius of its round end), on a
+// Where the crack started: at a tip (the nearest tip of any flaw whose zone holds it, Flaw::in_tip_zone), on a
 // flaw's face (the nearest flaw within the touch distance), or away from every flaw.
 void locate_origin(Crack& c, const std::vector<Flaw>& flaws, const CrackOptions& o) {
+  c.origin_flaw = c.origin_tip = -1;
   double nearest_tip = std::numeric_limits<double>::infinity();
   for (size_t f = 0; f < flaws.size(); ++f)
     for (int t = 0; t < 2; ++t) {
       const double d = flaws[f].distance_to_tip(t, c.start_point);
-      if (d < nearest_tip) nearest_tip = d, c.origin_flaw = int(f), c.origin_tip = t;
+      if (flaws[f].in_tip_zone(t, c.start_point, o.tip_radius) && d < nearest_tip) nearest_tip = d, c.origin_flaw = int(f), c.origin_tip = t;
     }
-  if (nearest_tip <= o.tip_radius) {
+  if (c.origin_flaw >= 0) {
     c.origin = "tip";
     return;
   }
@@ -314,7 +315,7 @@ std::vector<Coalescence> coalescences(const std::vector<MicroCrack>& micro, cons
     for (int f : touches[k]) {
       const Flaw& flaw = flaws[size_t(f)];
       for (int t = 0; t < 2; ++t)
-        if (flaw.distance_to_tip(t, micro[k].point) <= o.tip_radius) reached_at_tip[size_t(f)] = true;
+        if (flaw.in_tip_zone(t, micro[k].point, o.tip_radius)) reached_at_tip[size_t(f)] = true;
       join(k, n + size_t(f));
     }
     std::sort(joined.begin(), joined.end());

@@ -80,7 +80,7 @@ struct CrackReport {
 };
 
 // The options of a specimen whose mean disc diameter is d̄, every distance given in disc diameters (CRACKS.md, "In
-// a run"): the report recorder's, and what keeps a crack's name the same at any resolution (tests/unit/test_cracks.cpp).
+// a run"): the report recorder's, so that a crack is named alike at any resolution (tests/unit/test_cracks_resolution.cpp).
 inline CrackOptions crack_options_in_diameters(double mean_diameter, double link_diameters, double tip_radius_diameters,
                                                double touch_diameters, size_t min_size) {
   CrackOptions o;

@@ -92,7 +92,7 @@ std::string join_flaws(const std::vector<int>& idx, const std::vector<Flaw>& fla
 
 void add_crack_params(ParamTable& t) {
   t.number("crack_link", units::none, "micro-cracks closer than this many mean disc diameters join one macro-crack (sharing a disc always does)").def(1.5).min(0);
-  t.number("crack_tip_radius", units::none, "a crack that starts within this many mean disc diameters of a flaw tip started at the tip").def(3.0).above(0);
+  t.number("crack_tip_radius", units::none, "a crack that starts within this many mean disc diameters of a flaw tip's round end (and no further back along the slot) started at the tip").def(3.0).above(0);
   t.integer("crack_min_size", "micro-cracks a macro-crack needs (smaller clusters are counted, not classified)").def(int64_t(5)).min(1);
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "components/analysis/cracks.hpp"
+#include "components/recorders/crack_section.hpp"
 #include "framework/random.hpp"
 
 using namespace rockdem;
@@ -47,21 +48,27 @@ std::vector<MicroCrack> crack_path(const Vec2& from, const Vec2& direction, doub
   return out;
 }
 
-// The options of the report recorder's defaults (crack_link 1.5, crack_tip_radius 3, touch 1 d̄, crack_min_size 5).
-CrackOptions options(double d) { return crack_options_in_diameters(d, 1.5, 3, 1, 5); }
+// The report recorder's options at mean disc diameter d, from its defaults (CrackSettings).
+CrackOptions options(double d) {
+  const CrackSettings s;
+  return crack_options_in_diameters(d, s.link_diameters, s.tip_radius_diameters, s.touch_diameters, s.min_size);
+}
 
-// The shipped flaw: 10 mm long, 2 mm aperture (scenarios/flaws/single_flaw.yaml), at `degrees` from the horizontal.
-Flaw flaw_at(double degrees, const Vec2& centre = Vec2::Zero()) {
+// A flaw as scenarios/flaws/ cut them (2 mm aperture; single_flaw.yaml 12 mm long, double_flaw.yaml 10 mm).
+Flaw flaw_at(double degrees, double length, const Vec2& centre = Vec2::Zero()) {
   Flaw f;
   f.name = "flaw";
-  f.length = 10 * mm, f.aperture = 2 * mm, f.angle = degrees * std::numbers::pi / 180, f.centre = centre;
+  f.length = length, f.aperture = 2 * mm, f.angle = degrees * std::numbers::pi / 180, f.centre = centre;
   return f;
 }
 
-// The first crack from just outside a tip's round end: where a disc of the assembly next to the slot breaks.
+// A crack that leaves the round end at tip `tip` towards `direction_degrees`: from the point of the round end whose
+// outward normal is nearest that direction (on the end's outer half; the corner where it meets a face otherwise),
+// where the disc next to the slot breaks first.
 Crack from_tip(const Flaw& f, int tip, double direction_degrees, BreakMode mode, double d) {
-  const Vec2 dir = at_degrees(direction_degrees);
-  const CrackReport r = analyse_cracks(crack_path(f.tip(tip) + 0.5 * f.aperture * dir, dir, 8 * mm, d, 1, 0, mode, 7), {f}, options(d));
+  const Vec2 dir = at_degrees(direction_degrees), outward = (tip == 0 ? -1.0 : 1.0) * f.direction();
+  const Vec2 normal = dir.dot(outward) >= 0 ? dir : Vec2(dir - dir.dot(outward) * outward).normalized();
+  const CrackReport r = analyse_cracks(crack_path(f.tip(tip) + 0.5 * f.aperture * normal, dir, 8 * mm, d, 1, 0, mode, 7), {f}, options(d));
   REQUIRE(r.cracks.size() == 1);
   return r.cracks[0];
 }
@@ -69,7 +76,7 @@ Crack from_tip(const Flaw& f, int tip, double direction_degrees, BreakMode mode,
 }  // namespace
 
 TEST_CASE("cracks: a crack is named the same at ~830, ~3,300 and ~13,000 discs", "[cracks]") {
-  const Flaw f = flaw_at(45);
+  const Flaw f = flaw_at(45, 12 * mm);
   for (const double d : diameters) {
     INFO("mean disc diameter " << d / mm << " mm");
     const Crack wing = from_tip(f, 1, 90, BreakMode::tension, d);
@@ -80,9 +87,16 @@ TEST_CASE("cracks: a crack is named the same at ~830, ~3,300 and ~13,000 discs",
     CHECK(from_tip(f, 0, -90, BreakMode::tension, d).type == "wing");
     CHECK(from_tip(f, 1, 50, BreakMode::shear, d).type == "coplanar secondary");
     CHECK(from_tip(f, 1, -15, BreakMode::shear, d).type == "oblique secondary");
+    // A tensile crack from the middle of the upper face, growing square to it: 6 mm back from either tip, outside
+    // the tip zone at every resolution (3 d̄ ≤ 4.8 mm back along the slot). Its start, the centroid of its first
+    // three breaks, lies 1.5 d̄ off the face, beyond the touch distance (1 d̄): the rules name it far-field, alike
+    // at every resolution (CRACKS.md, section 7, says so).
+    const Vec2 up = at_degrees(90), normal = at_degrees(135), face = f.centre + 0.5 * f.aperture * normal;
+    const CrackReport mid = analyse_cracks(crack_path(face, normal, 8 * mm, d, 1, 0, BreakMode::tension, 5), {f}, options(d));
+    REQUIRE(mid.cracks.size() == 1);
+    CHECK(mid.cracks[0].type == "far-field tensile");
     // A vertical tensile crack 8 mm beside the flaw's centre is far from it.
-    const CrackReport far = analyse_cracks(crack_path(Vec2(8 * mm, -4 * mm), at_degrees(90), 8 * mm, d, 1, 0, BreakMode::tension, 3),
-                                           {f}, options(d));
+    const CrackReport far = analyse_cracks(crack_path(Vec2(8 * mm, -4 * mm), up, 8 * mm, d, 1, 0, BreakMode::tension, 3), {f}, options(d));
     REQUIRE(far.cracks.size() == 1);
     CHECK(far.cracks[0].type == "far-field tensile");
   }
@@ -91,7 +105,7 @@ TEST_CASE("cracks: a crack is named the same at ~830, ~3,300 and ~13,000 discs",
 TEST_CASE("cracks: two flaws bridged tip to tip coalesce alike at every resolution", "[cracks]") {
   // Two horizontal flaws with their inner tips 8 mm apart; a tensile bridge grows from both inner tips' round
   // ends and meets in the middle.
-  const Flaw left = flaw_at(0, Vec2(-9 * mm, 0)), right = flaw_at(0, Vec2(9 * mm, 0));
+  const Flaw left = flaw_at(0, 10 * mm, Vec2(-9 * mm, 0)), right = flaw_at(0, 10 * mm, Vec2(9 * mm, 0));
   for (const double d : diameters) {
     INFO("mean disc diameter " << d / mm << " mm");
     const double gap = (right.tip(0) - left.tip(1)).norm() - left.aperture;  // between the round ends
