@@ -10,6 +10,7 @@
 
 #include "framework/cli/calibrate_parts.hpp"
 #include "framework/cli/engine.hpp"
+#include "framework/cli/suite_parts.hpp"
 #include "framework/errors.hpp"
 #include "framework/file_io.hpp"
 
@@ -99,12 +100,11 @@ bool figure_from_target(const YAML::Node& t, Figure& f) {
   return f.band > 0 && std::isfinite(f.band);
 }
 
-// A Brazilian disc that did not split through its centre (no break within D/4 of it: it failed under a jaw or a
-// platen) has no tensile strength by 2P/(πDt), as an invalid lab test has none; its seed counts as not measured.
-// (Without this, a calibration's best point had one seed's 2.6 MPa from a disc that lost one bond: 2026-12-23.)
+// A seed whose Brazilian disc did not split through its centre has no Brazilian strength (suite_parts.hpp); a
+// calibration's best point once had one such seed's 2.6 MPa, from a disc that lost one bond under a jaw.
 namespace {
 bool invalid_brazilian(const std::map<std::string, double>& seed, const std::string& name) {
-  return name == "brazilian_strength" && seed.count("brazilian_split") && seed.at("brazilian_split") == 0;
+  return name == "brazilian_strength" && suite::brazilian_failed_off_centre(seed);
 }
 }  // namespace
 

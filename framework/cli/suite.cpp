@@ -128,7 +128,7 @@ Properties properties_of(const std::vector<TestResult>& results, std::vector<std
     p["envelope_r2"] = mc.r2;
   }
   // A disc that failed under a platen has no Brazilian strength to divide by.
-  if (p.count("ucs") && p.count("brazilian_strength") && p["brazilian_split"] > 0) p["ucs_to_tensile_ratio"] = p["ucs"] / p["brazilian_strength"];
+  if (p.count("ucs") && p.count("brazilian_strength") && !brazilian_failed_off_centre(p)) p["ucs_to_tensile_ratio"] = p["ucs"] / p["brazilian_strength"];
   if (p.count("ucs") && p.count("direct_tensile_strength")) p["ucs_to_direct_tensile_ratio"] = p["ucs"] / p["direct_tensile_strength"];
   if (peaks) *peaks = envelope;
   return p;

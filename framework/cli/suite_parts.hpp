@@ -33,6 +33,10 @@ struct TestResult {
 
 // The properties a suite (or a single test) yields, by the keys of the targets file.
 using Properties = std::map<std::string, double>;
+// A Brazilian disc that did not split through its centre (no break within D/4 of it: it failed under a jaw or a
+// platen) has no tensile strength by 2P/(πDt), as an invalid lab test has none: the suite table marks it, the
+// ratio to it is not formed, and a calibration counts its seed as not measured.
+inline bool brazilian_failed_off_centre(const Properties& p) { return p.count("brazilian_split") && p.at("brazilian_split") == 0; }
 
 SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& sets);
 // Every test is built (validated) before any runs: a typo in the last one must not cost the others' time.

@@ -97,9 +97,7 @@ std::string table(const std::vector<std::string>& columns, const std::vector<Pro
     const double lab = t && t["value"] && t["value"].IsScalar() ? t["value"].as<double>() : std::nan("");
     md << "| " << s.label << (s.unit[0] ? std::string(" [") + s.unit + "]" : "") << " |";
     // A Brazilian test that did not split through the centre is shown, marked, and judged invalid.
-    auto invalid = [&](const Properties& p) {
-      return std::string(s.key) == "brazilian_strength" && p.count("brazilian_split") && p.at("brazilian_split") == 0;
-    };
+    auto invalid = [&](const Properties& p) { return std::string(s.key) == "brazilian_strength" && brazilian_failed_off_centre(p); };
     for (const auto& p : props)
       md << " " << fmt(p.count(s.key) ? p.at(s.key) / s.scale : std::nan("")) << (invalid(p) ? " (failed under a platen)" : "") << " |";
     md << " " << fmt(lab / s.scale) << " | " << band(t, s) << " |";

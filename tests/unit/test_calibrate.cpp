@@ -98,6 +98,12 @@ TEST_CASE("calibrate: a Brazilian disc that did not split through its centre is 
   CHECK(e.mean["brazilian_strength"] == Approx(9.3e6));
   CHECK_FALSE(e.feasible);
   CHECK_THAT(e.reason, Catch::Contains("brazilian_strength not measured in every seed"));
+  // A seed that says nothing of the split (a figure set from elsewhere) is averaged as it is.
+  seeds[1].erase("brazilian_split");
+  Evaluation unsaid;
+  score(s, seeds, unsaid);
+  CHECK(unsaid.feasible);
+  CHECK(unsaid.mean["brazilian_strength"] == Approx(5.95e6));
 }
 
 TEST_CASE("calibrate: bands from the targets file: relative, absolute, range, minimum, and none without one", "[calibrate]") {
