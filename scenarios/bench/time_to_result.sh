@@ -7,6 +7,7 @@
 # compare between runs.
 #   scenarios/bench/time_to_result.sh [THREADS]          (default 2; ROCKDEM=build/rockdem)
 set -euo pipefail
+shopt -s inherit_errexit
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$here/../.."
 rockdem="${ROCKDEM:-$root/build/rockdem}"
@@ -16,7 +17,13 @@ trap 'rm -rf "$tmp"' EXIT
 unit() {  # wall seconds of one granular bench run
   "$rockdem" bench "$root/scenarios/bench/granular_10k.yaml" --json --threads "$threads" | sed -E 's/.*"wall_seconds": ?([0-9.e+-]+).*/\1/'
 }
-seconds() { local t0 t1; t0=$(date +%s.%N); "$@" > /dev/null 2>&1; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
+seconds() {  # wall seconds of a command; a failed one stops the script, naming it
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$@" > "$tmp/last.log" 2>&1 || { echo "$0: failed: $*" >&2; tail -3 "$tmp/last.log" >&2; exit 1; }
+  t1=$(date +%s.%N)
+  echo "$t1 - $t0" | bc
+}
 ended() {  # how each phase of a run folder ended, from its log
   grep -oE 'phase [a-z_]+: ended after [0-9]+ steps \([a-z_ ]+\)' "$1/log.txt" | sed -E 's/phase ([a-z_]+): ended after ([0-9]+) steps \((.*)\)/\1 \2 (\3)/' | paste -sd ';' | sed 's/;/; /g'
 }
@@ -27,7 +34,7 @@ for r in 0.6 0.3 0.15; do
   v=(--set "vars.r_min=${r}mm" --set "vars.r_max=${rmax}mm")
   gd=$(seconds "$rockdem" run "$root/scenarios/ldb/specimen.yaml" --threads "$threads" --quiet --out "$tmp/damped_$r" "${v[@]}")
   gf=$(seconds "$rockdem" run "$root/scenarios/ldb/specimen.yaml" --threads "$threads" --quiet --out "$tmp/fire_$r" "${v[@]}" --set specimen.minimiser=fire)
-  "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --threads "$threads" --quiet --out "$tmp/warm_$r" --specimen-cache "$tmp/cache" "${v[@]}" > /dev/null 2>&1
+  seconds "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --threads "$threads" --quiet --out "$tmp/warm_$r" --specimen-cache "$tmp/cache" "${v[@]}" > /dev/null
   te=$(seconds "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --threads "$threads" --quiet --out "$tmp/test_$r" --specimen-cache "$tmp/cache" "${v[@]}")
   n=$(grep -oE '"particles": ?[0-9]+' "$tmp/damped_$r/specimen.json" | head -1 | grep -oE '[0-9]+$' || echo "?")
   printf '| %s (%s mm) | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %s | %s |\n' "$n" "$r" "$gd" "$(echo "$gd / $u0" | bc -l)" \
