@@ -1,7 +1,7 @@
 # One point beside the rigid-grain calibration (calibrate_jiang_rigid_grains.yaml), evaluated with the same
 # objective and constraints: the strip's tensile strength near the top of the searched range (290 of 300 MPa),
 # the unbonded share at the start's 0.30, kn/ks at 2.5 (which the calibration's points show brings ν into its
-# band). The calibration's start put UCS/DT at 26 (the granite's 29) with the Brazilian strength 2.5 × the lab's;
+# band). The calibration's start put UCS/DT at 27 (the granite's 29) with the Brazilian strength 2.5 × the lab's;
 # this point asks whether the UCS and the direct tension reach their bands together when σ_t is raised.
 # Measured: scenarios/ldb/measured/calibrate_jiang_rigid_grains/point/.
 #   rockdem calibrate scenarios/ldb/calibrate_jiang_rigid_grains_point.yaml --jobs 2

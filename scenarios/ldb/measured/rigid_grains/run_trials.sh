@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Remakes trials.csv: the rigid-grain model (the disc specimen's Voronoi grains made rigid clumps, `rigid: true`)
 # at several grain sizes and residual frictions, uniaxial compression and direct tension, seed 1, the shipped
-# laws/jiang_bond.yaml with the changes named in each row. One thread each.
+# laws/jiang_bond.yaml with the changes named in each row. Two threads each (the same bytes as one).
 #   scenarios/ldb/measured/rigid_grains/run_trials.sh          (ROCKDEM=build/rockdem)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -18,8 +18,8 @@ for row in "2.0 1.0 140" "2.5 1.0 140" "3.5 1.0 140" "5.0 1.0 140" \
         --set contact_law.friction=$mu --set "contact_law.modulus=${e}GPa")
   u="$out/g${g}_mu${mu}_E${e}_uniaxial" t="$out/g${g}_mu${mu}_E${e}_tension"
   rm -rf "$u" "$t"
-  "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --quiet --threads 1 --out "$u" "${sets[@]}"
-  "$rockdem" run "$root/scenarios/ldb/tension.yaml" --quiet --threads 1 --out "$t" "${sets[@]}"
+  "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --quiet --threads 2 --out "$u" "${sets[@]}"
+  "$rockdem" run "$root/scenarios/ldb/tension.yaml" --quiet --threads 2 --out "$t" "${sets[@]}"
   grains=$(grep -o '[0-9]* grains of mean size' "$u/log.txt" | head -1 | cut -d' ' -f1)
   clumps=$(grep -o '[0-9]* grains made rigid clumps' "$u/log.txt" | head -1 | cut -d' ' -f1)
   /usr/bin/python3 - "$u/report.json" "$t/report.json" "$g,$mu,$e,1" "$grains,$clumps" >> "$csv" <<'PY'

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Remakes unbonded.csv: what the unbonded share does to the two tensile strengths of the rigid-grain model (2.5 mm
 # grains, laws/jiang_bond_rigid_grains.yaml): direct tension (tension.yaml) and the Brazilian disc in the ISRM jaws
-# (brazilian_circle_jaws.yaml), unbonded_fraction 0, 0.15 and 0.30, seeds 1–5, with the Brazilian report's bond
-# breaks (its loading phase, which ends after the split) by mode. One thread each.
+# (brazilian_circle_jaws.yaml), unbonded_fraction 0, 0.15 and 0.30, seeds 1–5, with each report's bond breaks (its
+# loading phase, which ends 30 % below the peak) by mode. One thread each.
 #   scenarios/ldb/measured/rigid_grains/run_unbonded.sh          (ROCKDEM=build/rockdem)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -11,7 +11,7 @@ rockdem="${ROCKDEM:-$root/build/rockdem}"
 out="$root/runs/rigid_grain_unbonded"
 mkdir -p "$out"
 csv="$here/unbonded.csv"
-echo "unbonded_fraction,seed,DT_MPa,brazilian_MPa,brazilian_breaks,brazilian_shear_breaks,brazilian_tension_breaks" > "$csv"
+echo "unbonded_fraction,seed,DT_MPa,DT_breaks,DT_tension_breaks,brazilian_MPa,brazilian_breaks,brazilian_shear_breaks,brazilian_tension_breaks" > "$csv"
 for uf in 0 0.15 0.3; do
   for seed in 1 2 3 4 5; do
     sets=(--set law=jiang_bond_rigid_grains --set seed=$seed --set vars.grain_size=2.5mm --set contact_law.unbonded_fraction=$uf)
@@ -22,7 +22,8 @@ for uf in 0 0.15 0.3; do
     /usr/bin/python3 - "$t/report.json" "$b/report.json" "$uf,$seed" >> "$csv" <<'PY'
 import json, sys
 t, b = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
-print(",".join([sys.argv[3], "%.4g" % (t["tensile_strength"] / 1e6), "%.4g" % (b["tensile_strength"] / 1e6),
+print(",".join([sys.argv[3], "%.4g" % (t["tensile_strength"] / 1e6), str(sum(t["bonds_broken"].values())),
+                str(t["bonds_broken"]["tension"]), "%.4g" % (b["tensile_strength"] / 1e6),
                 str(sum(b["bonds_broken"].values())), str(b["bonds_broken"]["shear"]), str(b["bonds_broken"]["tension"])]))
 PY
   done
