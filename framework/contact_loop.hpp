@@ -385,7 +385,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
         const uint32_t i = pairs_.first[c], j = pairs_.second[c];
         if (Law::status_of(state_[c]) == bonded) continue;
         const double gap = (p.pos[j] - p.pos[i]).norm() - p.radius[i] - p.radius[j];
-        if (gap >= sel.gap) continue;
+        if (gap >= std::max(sel.gap, (sel.range - 1) * (p.radius[i] + p.radius[j]))) continue;
         if (sel.groups && (!(p.groups[i] & sel.groups) || !(p.groups[j] & sel.groups))) continue;
         if (sel.region) {
           auto inside = [&](const Vec2& x) {

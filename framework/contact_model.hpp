@@ -78,10 +78,12 @@ struct BondEvent {
   double energy = 0;  // strain energy released by the break
 };
 
-// Which pairs a bond installer bonds: gap below `gap` (negative: overlap), both particles in `groups` (a
-// bit mask; 0 = any) and, optionally, both centres inside a rectangle.
+// Which pairs a bond installer bonds: gap below `gap` (negative: overlap) or, with an interaction range γ > 1,
+// centre distance at most γ·(r_i + r_j); both particles in `groups` (a bit mask; 0 = any) and, optionally, both
+// centres inside a rectangle.
 struct BondSelection {
   double gap = 0;
+  double range = 1;
   // The stream of the law's `unbonded_fraction` draws, apart from the strength draws so that those of the
   // bonds that are made do not change with it.
   uint64_t unbonded_seed = 0;

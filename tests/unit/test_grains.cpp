@@ -124,3 +124,25 @@ phases:
     CHECK(boundary > 0);
   }
 }
+
+TEST_CASE("bond installer: an interaction range bonds exactly the pairs within γ·(r_i + r_j)", "[grains][bonds]") {
+  // On the hexagonal lattice the second neighbours sit at 2√3·r = 1.73·(r_i + r_j): γ = 1.8 adds them, γ = 1.5
+  // adds nothing.
+  for (const double range : {1.0, 1.5, 1.8}) {
+    Scenario sc = grains_scenario(", interaction_range: " + std::to_string(range));
+    RunOptions opt;
+    opt.quiet = true;
+    sc.run(opt);
+    const Simulation& sim = sc.simulation();
+    const Particles& p = sim.scene.particles;
+    size_t within = 0;
+    for (size_t i = 0; i < p.size(); ++i)
+      for (size_t j = i + 1; j < p.size(); ++j)
+        within += (p.pos[j] - p.pos[i]).norm() <= std::max(range * (p.radius[i] + p.radius[j]), p.radius[i] + p.radius[j] + 1e-9);
+    INFO("γ " << range);
+    CHECK(sim.contacts->bond_counts().intact == within);
+    CHECK(within > (range > 1.7 ? 2 * touching(p).size() - 200 : 0));
+    if (range < 1.7) CHECK(within == touching(p).size());
+  }
+}
+
