@@ -10,12 +10,13 @@ material: {density: 2630 kg/m^3}
 vars:
   r_min: 0.6 mm
   r_max: 0.996 mm
+  diameter: 30.2 mm       # the circle's; the Brazilian disc's diameter D
   installation_stress: 0.1 MPa
   bond_gap: 0.01 mm
 contact_law: {name: linear, modulus: 60 GPa, stiffness_ratio: 2.5, friction: 0.1}
 specimen:
   packer: circle_expansion
-  diameter: 30.2 mm
+  diameter: $diameter
   r_min: $r_min
   r_max: $r_max
   porosity: 0.16
