@@ -126,21 +126,44 @@ Extent extent_from(const Scene& s, const StrainReference& ref) {
 
 }  // namespace
 
-std::vector<uint32_t> interior_discs(const Particles& p, const Vec2& lo, const Vec2& hi) {
-  std::vector<uint32_t> out;
-  if (p.size() == 0) return out;
+Bounds interior_rectangle(const Particles& p, const Vec2& lo, const Vec2& hi) {
   double sum_d = 0;
   for (size_t i = 0; i < p.size(); ++i) sum_d += 2 * p.radius[i];
-  const double d = sum_d / double(p.size());
+  const double d = p.size() ? sum_d / double(p.size()) : 0;
   const Vec2 size = hi - lo;
   const Vec2 margin(std::max(interior_margin_fraction * size.x(), interior_margin_diameters * d),
                     std::max(interior_margin_fraction * size.y(), interior_margin_diameters * d));
+  return {lo + margin, hi - margin};
+}
+
+std::vector<uint32_t> interior_discs(const Particles& p, const Vec2& lo, const Vec2& hi) {
+  std::vector<uint32_t> out;
+  if (p.size() == 0) return out;
+  const Bounds in = interior_rectangle(p, lo, hi);
   for (uint32_t i = 0; i < p.size(); ++i) {
     const Vec2& x = p.pos[i];
-    if (x.x() > lo.x() + margin.x() && x.x() < hi.x() - margin.x() && x.y() > lo.y() + margin.y() && x.y() < hi.y() - margin.y())
-      out.push_back(i);
+    if (x.x() > in.lo.x() && x.x() < in.hi.x() && x.y() > in.lo.y() && x.y() < in.hi.y()) out.push_back(i);
   }
   return out;
+}
+
+double disc_area_in_rectangle(const Vec2& c, double r, const Vec2& lo, const Vec2& hi) {
+  if (c.x() - r >= lo.x() && c.x() + r <= hi.x() && c.y() - r >= lo.y() && c.y() + r <= hi.y()) return M_PI * r * r;
+  if (c.x() + r <= lo.x() || c.x() - r >= hi.x() || c.y() + r <= lo.y() || c.y() - r >= hi.y()) return 0;
+  // Vertical chords at x = c_x − r·cos θ, over the θ whose x lies inside the rectangle, clipped to it in y:
+  // dA = chord·r·sin θ·dθ has no square-root end singularity in θ and the y clipping only kinks it, so the
+  // midpoint rule converges as h² (relative error below 1e-6 at 512 points for a disc cut by one or two edges).
+  auto angle = [&](double x) { return std::acos(std::clamp((c.x() - x) / r, -1.0, 1.0)); };
+  const double from = angle(lo.x()), to = angle(hi.x());
+  constexpr int n = 512;
+  const double h = (to - from) / n;
+  double area = 0;
+  for (int k = 0; k < n; ++k) {
+    const double t = from + (k + 0.5) * h, half = r * std::sin(t);
+    const double chord = std::min(hi.y(), c.y() + half) - std::max(lo.y(), c.y() - half);
+    if (chord > 0) area += chord * half;
+  }
+  return area * h;
 }
 
 AffineFit fit_affine(const std::vector<Vec2>& X, const std::vector<Vec2>& x) {
@@ -181,12 +204,35 @@ void measure_interior(const Scene& s, const StrainReference& ref, Measures& m) {
   m.interior_count = ref.interior.size();
 }
 
+void measure_interior(const Simulation& sim, const StrainReference& ref, Measures& m) {
+  measure_interior(sim.scene, ref, m);
+  if (!std::isfinite(m.interior_axial_strain) || !(ref.interior_area > 0)) return;
+  std::vector<double> per_disc;
+  sim.contacts->sums(sim.scene, &per_disc);
+  double sxx = 0, syy = 0;
+  for (uint32_t i : ref.interior) sxx += per_disc[4 * size_t(i)], syy += per_disc[4 * size_t(i) + 3];
+  // The area now: the reference area strained by the interior's own affine fit (ε compression positive).
+  const double area = ref.interior_area * (1 - m.interior_axial_strain) * (1 - m.interior_lateral_strain);
+  const double v = area * sim.scene.thickness;
+  m.interior_axial_stress = syy / v;
+  m.interior_lateral_stress = sxx / v;
+}
+
 StrainReference StrainReference::of(const Scene& s) {
   StrainReference r;
   if (s.particles.size() == 0) return r;
   const Bounds b = specimen_bounds(s);
   r.interior = interior_discs(s.particles, b.lo, b.hi);
   for (uint32_t i : r.interior) r.interior_pos.push_back(s.particles.pos[i]);
+  if (!r.interior.empty()) {
+    const Particles& p = s.particles;
+    const Bounds in = interior_rectangle(p, b.lo, b.hi);
+    double solid = 0, own = 0;
+    for (size_t i = 0; i < p.size(); ++i) solid += disc_area_in_rectangle(p.pos[i], p.radius[i], in.lo, in.hi);
+    for (uint32_t i : r.interior) own += M_PI * p.radius[i] * p.radius[i];
+    const double rect = (in.hi - in.lo).prod();
+    if (solid > 0 && rect > 0) r.interior_area = own * rect / solid;
+  }
   if (!s.box.has_sides()) boundary_discs(s.particles, 0, r.left, r.right);
   if (!s.box.has_platens()) boundary_discs(s.particles, 1, r.bottom, r.top);
   const Extent e = extent_from(s, r);

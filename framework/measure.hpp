@@ -10,6 +10,10 @@
 
 namespace rockdem {
 
+struct Bounds {
+  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
+};
+
 // The state strains are measured from. A free side (no wall) is followed through the discs that formed it
 // at the reference: the outermost disc of each slice two radii thick, the same discs all phase long. Slicing
 // afresh at every measurement would let a disc that crosses a slice boundary by a nanometre change a slice's
@@ -22,6 +26,9 @@ struct StrainReference {
   // and their centres then: the interior strain is the affine fit of their displacements since.
   std::vector<uint32_t> interior;
   std::vector<Vec2> interior_pos;
+  // The area the interior discs stand for at the reference: their discs' area over the solid fraction of the
+  // interior rectangle (discs clipped to it), so that a Love–Weber sum over those discs alone is a stress.
+  double interior_area = 0;
   static StrainReference of(const Scene& s);
 };
 
@@ -30,8 +37,12 @@ struct StrainReference {
 inline constexpr double interior_margin_fraction = 0.15, interior_margin_diameters = 3;
 inline constexpr size_t interior_min_discs = 10;  // fewer: the interior strain is not measured
 
-// The discs whose centres lie inside `lo + margin … hi − margin`, margins as above.
+// The rectangle `lo + margin … hi − margin`, margins as above, and the discs whose centres lie inside it.
+Bounds interior_rectangle(const Particles& p, const Vec2& lo, const Vec2& hi);
 std::vector<uint32_t> interior_discs(const Particles& p, const Vec2& lo, const Vec2& hi);
+
+// The area of a disc (centre c, radius r) inside the rectangle lo…hi.
+double disc_area_in_rectangle(const Vec2& c, double r, const Vec2& lo, const Vec2& hi);
 
 // Least-squares affine displacement field u = G·X + c through displacements u_k = x_k − X_k: G is the
 // displacement gradient, its symmetric part the small strain (extension positive). Needs three points not in
@@ -63,6 +74,9 @@ struct Measures {
   // From the affine fit to the interior discs (compression positive; NaN where not measured: only at record
   // steps, with a reference of at least interior_min_discs interior discs).
   double interior_axial_strain = std::nan(""), interior_lateral_strain = std::nan(""), interior_shear_strain = std::nan("");
+  // The Love–Weber stress of the same interior discs' contacts over the area they stand for (compression
+  // positive; axial y, lateral x): measured where a simulation's contacts are at hand.
+  double interior_axial_stress = std::nan(""), interior_lateral_stress = std::nan("");
   size_t interior_count = 0;
 };
 
@@ -74,9 +88,6 @@ struct Extent {
 Extent specimen_extent(const Scene& s);
 
 // The specimen's rectangle: between the walls where all four exist, else the discs' extent.
-struct Bounds {
-  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
-};
 Bounds specimen_bounds(const Scene& s);
 
 // Length of specimen boundary a wall supports: the specimen's extent along it.
@@ -91,6 +102,8 @@ double wall_stress(const Scene& s, int wall);
 Measures measure(const Simulation& sim, const StrainReference& ref);
 // Adds the interior strain to `m` (a pass over the interior discs): phases call it at record steps only.
 void measure_interior(const Scene& s, const StrainReference& ref, Measures& m);
+// The interior strain and the interior stress (a pass over the contacts as well).
+void measure_interior(const Simulation& sim, const StrainReference& ref, Measures& m);
 // The same, completed by the controllers that act as boundaries without walls (grips, membranes).
 Measures measure(const Simulation& sim, const StrainReference& ref, const std::vector<Controller*>& controllers);
 

@@ -117,7 +117,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
   double measured_fraction = -1, first_ratio = -1;  // progress estimates from the last check
   PhaseOutcome out;
   Measures m = measure(sim, ref, controllers);
-  measure_interior(scene, ref, m);
+  measure_interior(sim, ref, m);
   if (!resume)
     for (Recorder* r : hooks.recorders) r->record(sim, phase.name, m);
 
@@ -130,7 +130,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     const bool script_now = phase.script && n % phase.script->every() == 0;
     const auto t_script = script_now ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     if (record_now || script_now || (check_now && needs_measures)) m = measure(sim, ref, controllers);
-    if (record_now) measure_interior(scene, ref, m);  // only where a recorder reads it
+    if (record_now) measure_interior(sim, ref, m);  // only where a recorder reads it
     bool script_done = false;
     if (script_now) {
       peak = std::max(peak, m.load);
@@ -217,7 +217,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     std::fill(p.omega.begin(), p.omega.end(), 0.0);
   }
   out.last = measure(sim, ref, controllers);
-  measure_interior(scene, ref, out.last);
+  measure_interior(sim, ref, out.last);
   // Each recorder also gets the phase's last state, unless it was just recorded.
   for (Recorder* r : hooks.recorders)
       if (out.steps % r->interval() != 0) r->record(sim, phase.name, out.last);

@@ -354,6 +354,8 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
       resume_at.ref.width = saved.at("ref_width");
       resume_at.ref.height = saved.at("ref_height");
       resume_at.ref.valid = saved.at("ref_valid") != 0;
+      // A checkpoint from before the interior stress has no area: that resume measures the interior strain only.
+      if (saved.count("ref_interior_area")) resume_at.ref.interior_area = saved.at("ref_interior_area");
       resume_at.peak = saved.at("peak");
       std::pair<const char*, std::vector<uint32_t>*> followed[4] = {{"ref_left:", &resume_at.ref.left},
                                                                      {"ref_right:", &resume_at.ref.right},
@@ -413,6 +415,7 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
       std::map<std::string, double> progress_attrs{
           {"phase", double(&ph - phases_.data())}, {"start_step", double(pr.start_step)}, {"start_time", pr.start_time},
           {"ref_width", pr.ref.width}, {"ref_height", pr.ref.height}, {"ref_valid", pr.ref.valid ? 1.0 : 0.0},
+          {"ref_interior_area", pr.ref.interior_area},
           {"peak", pr.peak}};
       const std::pair<const char*, const std::vector<uint32_t>*> followed[4] = {
           {"ref_left:", &pr.ref.left}, {"ref_right:", &pr.ref.right}, {"ref_bottom:", &pr.ref.bottom}, {"ref_top:", &pr.ref.top}};

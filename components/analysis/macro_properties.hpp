@@ -14,6 +14,8 @@ struct Curve {
   std::vector<double> cracks;                                      // cumulative bond breaks (may be empty)
   // The interior strain (affine fit to the discs away from the boundaries; may be empty), compression positive.
   std::vector<double> interior_axial_strain, interior_lateral_strain;
+  // The Love–Weber stress of the same interior discs (may be empty), compression positive.
+  std::vector<double> interior_axial_stress, interior_lateral_stress;
 };
 
 // The least-squares slope dy/dx (throws with fewer than two distinct x).

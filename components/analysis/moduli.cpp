@@ -1,6 +1,7 @@
 #include "components/analysis/moduli.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace rockdem::analysis {
@@ -106,17 +107,35 @@ std::vector<std::string> curve_flags(const Curve& c, const Marked& mk, const Mod
 
 Elastic interior_elastic(const Curve& c, double lo, double hi) {
   const size_t n = c.axial_stress.size();
-  if (c.interior_axial_strain.size() != n || c.interior_lateral_strain.size() != n)
-    throw std::invalid_argument("no interior strain");
-  for (size_t k = 0; k < n; ++k)
-    if (!std::isfinite(c.interior_axial_strain[k]) || !std::isfinite(c.interior_lateral_strain[k]))
-      throw std::invalid_argument("the interior strain is not measured at every point");
-  Curve inner;
-  inner.axial_stress = c.axial_stress;
-  inner.axial_strain = c.interior_axial_strain;
-  inner.lateral_strain = c.interior_lateral_strain;
-  Elastic e = elastic_properties(inner, lo, hi);
-  e.rule += " (the interior strain: the affine fit to the discs away from the boundaries)";
+  if (c.interior_axial_strain.size() != n || c.interior_lateral_strain.size() != n || c.interior_axial_stress.size() != n ||
+      c.interior_lateral_stress.size() != n)
+    throw std::invalid_argument("no interior strain and stress");
+  const size_t ip = size_t(std::max_element(c.axial_stress.begin(), c.axial_stress.end()) - c.axial_stress.begin());
+  const double peak = c.axial_stress[ip];
+  // The window's points by the boundary stress, as elastic_properties picks them; each interior quantity's
+  // slope against that stress, so that the isotropic relations hold between the slopes.
+  std::vector<double> s, ea, el, sa, sl;
+  for (size_t k = 0; k <= ip; ++k) {
+    if (c.axial_stress[k] < lo * peak || c.axial_stress[k] > hi * peak) continue;
+    const double v[4] = {c.interior_axial_strain[k], c.interior_lateral_strain[k], c.interior_axial_stress[k], c.interior_lateral_stress[k]};
+    for (double x : v)
+      if (!std::isfinite(x)) throw std::invalid_argument("the interior strain and stress are not measured at every point of the window");
+    s.push_back(c.axial_stress[k]), ea.push_back(v[0]), el.push_back(v[1]), sa.push_back(v[2]), sl.push_back(v[3]);
+  }
+  const double dea = least_squares_slope(s, ea), del = least_squares_slope(s, el);
+  const double dsa = least_squares_slope(s, sa), dsl = least_squares_slope(s, sl);
+  // 2D isotropic elasticity, compression positive: ε_a = (σ_a − ν·σ_l)/E, ε_l = (σ_l − ν·σ_a)/E, solved for E
+  // and ν from the increments.
+  const double det = dea * dsa - dsl * del;
+  if (!(std::abs(det) > 0)) throw std::invalid_argument("the interior increments do not determine E and ν");
+  Elastic e;
+  e.young_modulus = (dsa * dsa - dsl * dsl) / det;
+  e.poisson_ratio = (dea * dsl - del * dsa) / det;
+  e.from = lo * peak;
+  e.to = hi * peak;
+  e.rule = "the interior discs' strain (affine fit) and Love–Weber stress, increments between " + std::to_string(int(lo * 100)) +
+           " % and " + std::to_string(int(hi * 100)) +
+           " % of the peak: ε_a = (σ_a − ν·σ_l)/E, ε_l = (σ_l − ν·σ_a)/E";
   return e;
 }
 

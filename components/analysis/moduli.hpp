@@ -45,8 +45,18 @@ long second_peak_dip(const Curve& c, const Moduli& mod);
 // width in axial strain).
 std::vector<std::string> curve_flags(const Curve& c, const Marked& m, const Moduli& mod);
 
-// E and ν from the interior strain, over the same stress window as elastic_properties; throws if the curve has
-// no interior strain at every point.
+// A peak read from a specimen still in motion is not a strength: "not_quasi_static" when, at the peak, the top
+// and bottom platen stresses differ by more than 5 % (their ratio outside 1 ± 0.05) or the kinetic energy
+// exceeds 1 % of the strain energy. The 36 compression runs of 2026-12-23 on the Lac du Bonnet specimens
+// (disc and rigid-grain sets) peaked at ratios 0.992–1.022 and energy ratios up to 0.0010; the tutorial's
+// biaxial tests, loaded as a new user would, at 1.159 (5 MPa) and 1.297 (10 MPa).
+inline constexpr double quasi_static_platen_tolerance = 0.05, quasi_static_energy_tolerance = 0.01;
+inline bool quasi_static_at_peak(double platen_ratio, double kinetic_to_strain_energy) {
+  return std::abs(platen_ratio - 1) <= quasi_static_platen_tolerance && kinetic_to_strain_energy <= quasi_static_energy_tolerance;
+}
+
+// E and ν of the interior: its strain (the affine fit) and its Love–Weber stress, their increments over the same
+// window as elastic_properties, solved for the 2D isotropic E and ν; throws if either is missing in the window.
 Elastic interior_elastic(const Curve& c, double lo, double hi);
 
 }  // namespace rockdem::analysis

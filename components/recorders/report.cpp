@@ -16,6 +16,7 @@
 #include "components/recorders/admissibility_section.hpp"
 #include "components/recorders/crack_section.hpp"
 #include "components/recorders/platen_contact.hpp"
+#include "components/recorders/report_curve.hpp"
 #include "components/recorders/report_picture.hpp"
 #include "framework/csv.hpp"
 #include "framework/file_io.hpp"
@@ -103,10 +104,9 @@ class Report final : public Recorder {
              << " centre_x=" << centre_x_ << " centre_y=" << centre_y_ << " mean_diameter=" << mean_diameter_
              << " grain_density=" << grain_density_ << " bonds_at_start=" << bonds_at_start_
              << " interior_discs=" << interior_count_;
-        csv_.open(dir_ + "/curve.csv", {meta.str() + "\naxial_strain", "lateral_strain", "stress", "bond_breaks", "platen_ratio",
-                                        "platen_force", "time", "kinetic_to_strain_energy",
-                                        "interior_axial_strain", "interior_lateral_strain", "platen_contacts", "platen_contact_arc",
-                                        "platen_contact_offset"});
+        std::vector<std::string> header(curve_columns.begin(), curve_columns.end());
+        header[0] = meta.str() + "\n" + header[0];
+        csv_.open(dir_ + "/curve.csv", header);
       }
     }
     // Tension is analysed as a compression curve of the opposite sign: E, ν and the peak come out alike.
@@ -115,6 +115,8 @@ class Report final : public Recorder {
     curve_.lateral_strain.push_back(sign * m.lateral_strain);
     curve_.interior_axial_strain.push_back(sign * m.interior_axial_strain);
     curve_.interior_lateral_strain.push_back(sign * m.interior_lateral_strain);
+    curve_.interior_axial_stress.push_back(sign * m.interior_axial_stress);
+    curve_.interior_lateral_stress.push_back(sign * m.interior_lateral_stress);
     double load = 0;  // Brazilian: the mean platen force P, and the curve is σ_t = 2P/(πDt) as it grows
     if (test_ == Test::brazilian && s.box.has_platens())
       load = 0.5 * (std::abs(s.walls[s.box.top].force.dot(s.walls[s.box.top].inward)) +
@@ -131,11 +133,7 @@ class Report final : public Recorder {
     energy_ratio_.push_back(m.strain_energy > 0 ? m.kinetic_energy / m.strain_energy : 0);
     if (csv_.is_open()) {
       csv_.row().precision(17);
-      csv_.row() << curve_.axial_strain.back() << "," << curve_.lateral_strain.back() << "," << curve_.axial_stress.back() << ","
-                 << curve_.cracks.back() << "," << platen_ratio_.back() << "," << platen_force_.back() << "," << time_.back() << ","
-                 << energy_ratio_.back() << "," << curve_.interior_axial_strain.back() << ","
-                 << curve_.interior_lateral_strain.back() << "," << platen_contacts_.back() << "," << platen_arc_.back() << ","
-                 << platen_offset_.back() << "\n";
+      write_curve_row(csv_.row(), columns());
     }
   }
 
@@ -219,11 +217,13 @@ class Report final : public Recorder {
     write_picture(&mk, "axial stress [MPa]");
   }
 
-  // What a reviewer checks beside E and ν: E and ν from the interior strain, the ISRM moduli, the strains and the
+  // What a reviewer checks beside E and ν: E and ν of the interior (its strain and stress), the ISRM moduli, the strains and the
   // damage at the points they are read at, and the flags of a curve not to be taken at face value.
   void measurements(Json& json, std::ostringstream& md, const analysis::Marked& mk) const {
     const analysis::Moduli mod = analysis::isrm_moduli(curve_);
-    const std::vector<std::string> flags = analysis::curve_flags(curve_, mk, mod);
+    std::vector<std::string> flags = analysis::curve_flags(curve_, mk, mod);
+    const size_t ip = peak_index();
+    if (!analysis::quasi_static_at_peak(platen_ratio_[ip], energy_ratio_[ip])) flags.push_back("not_quasi_static");
     auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(); };
     auto shown = [](double v, double scale, const char* unit) {
       return std::isfinite(v) ? four_digits(v / scale) + unit : std::string("–");
@@ -261,8 +261,8 @@ class Report final : public Recorder {
     std::ostringstream at_peak;
     at_peak << mod.axial_strain_at_peak << " / " << mod.lateral_strain_at_peak;
     md << "\n| measurement | value |\n|---|---|\n";
-    row("E, interior strain", shown(e_in, 1e9, " GPa"));
-    row("ν, interior strain", shown(nu_in, 1, ""));
+    row("E, interior (strain and stress)", shown(e_in, 1e9, " GPa"));
+    row("ν, interior (strain and stress)", shown(nu_in, 1, ""));
     row("interior discs", interior_note);
     row("initial tangent modulus (5–20 % of the peak)", shown(mod.initial_tangent, 1e9, " GPa"));
     row("tangent modulus at 50 % of the peak", shown(mod.tangent_half, 1e9, " GPa"));
@@ -378,26 +378,20 @@ class Report final : public Recorder {
       else if (k == "interior_discs") interior_count_ = std::stoul(v);
     }
     std::getline(lines, line);  // column names
-    while (std::getline(lines, line)) {
-      std::istringstream row(line);
-      double v[13];
-      size_t n = 0;
-      for (std::string cell; n < 13 && std::getline(row, cell, ',');) v[n++] = std::strtod(cell.c_str(), nullptr);  // "nan" too
-      if (n < 13)
-        throw ConfigError(path + ": a row has " + std::to_string(n) +
-                          " columns, not 13 (a run begun by an older rockdem: start it afresh)");
-      curve_.axial_strain.push_back(v[0]), curve_.lateral_strain.push_back(v[1]), curve_.axial_stress.push_back(v[2]);
-      curve_.cracks.push_back(v[3]), platen_ratio_.push_back(v[4]), platen_force_.push_back(v[5]);
-      time_.push_back(v[6]), energy_ratio_.push_back(v[7]);
-      curve_.interior_axial_strain.push_back(v[8]), curve_.interior_lateral_strain.push_back(v[9]);
-      platen_contacts_.push_back(v[10]), platen_arc_.push_back(v[11]), platen_offset_.push_back(v[12]);
-    }
+    read_curve_rows(lines, columns(), path);
     started_ = !curve_.axial_stress.empty();
   }
 
   void write_picture(const analysis::Marked* mk, const std::string& stress_label) const {
     write_whole(dir_ + "/report.svg", report_picture(curve_, mk, stress_label, test_ == Test::compression, test_ == Test::tension,
                                                       test_ == Test::brazilian));
+  }
+
+  // The points in curve_columns' order.
+  CurveColumns columns() {
+    return {&curve_.axial_strain, &curve_.lateral_strain, &curve_.axial_stress, &curve_.cracks, &platen_ratio_, &platen_force_,
+            &time_, &energy_ratio_, &curve_.interior_axial_strain, &curve_.interior_lateral_strain, &platen_contacts_,
+            &platen_arc_, &platen_offset_, &curve_.interior_axial_stress, &curve_.interior_lateral_stress};
   }
 
   std::string phase_;

@@ -18,8 +18,8 @@ struct Shown {
 const Shown shown[] = {
     {"young_modulus", "E", 1e9, "GPa"},
     {"poisson_ratio", "ν", 1, ""},
-    {"young_modulus_interior", "E, interior strain", 1e9, "GPa"},
-    {"poisson_ratio_interior", "ν, interior strain", 1, ""},
+    {"young_modulus_interior", "E, interior", 1e9, "GPa"},
+    {"poisson_ratio_interior", "ν, interior", 1, ""},
     {"initial_tangent_modulus", "initial tangent modulus (5–20 % of UCS)", 1e9, "GPa"},
     {"tangent_modulus_at_half_peak", "tangent modulus at 50 % of UCS", 1e9, "GPa"},
     {"secant_modulus_at_half_peak", "secant modulus at 50 % of UCS", 1e9, "GPa"},

@@ -55,5 +55,5 @@ TEST_CASE("report: a uniaxial test reports the interior E and ν, the ISRM modul
     }
   CHECK(load_rows > 10);
   const std::string md = test::read_text(out + "/report.md");
-  CHECK_THAT(md, Catch::Contains("E, interior strain") && Catch::Contains("secant modulus at 50 % of the peak") && Catch::Contains("| flags |"));
+  CHECK_THAT(md, Catch::Contains("E, interior (strain and stress)") && Catch::Contains("secant modulus at 50 % of the peak") && Catch::Contains("| flags |"));
 }

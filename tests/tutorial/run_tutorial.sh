@@ -29,4 +29,17 @@ for f in runs/tutorial_specimen/specimen.md runs/tutorial_biaxial_5MPa/report.md
          runs/tutorial_curves.png; do
   [ -s "$tmp/$f" ] || { echo "the tutorial promises $f, which is missing or empty"; exit 1; }
 done
+# What step 3 tells the user to read: the flag not_quasi_static, set exactly when the platen stresses at the peak
+# differ by more than 5 % or the kinetic energy exceeds 1 % of the strain energy.
+for r in runs/tutorial_biaxial_5MPa runs/tutorial_biaxial_10MPa; do
+  /usr/bin/python3 - "$tmp/$r/report.json" <<'PY' || exit 1
+import json, sys
+r = json.load(open(sys.argv[1]))
+moving = abs(r["platen_stress_ratio_at_peak"] - 1) > 0.05 or r["kinetic_to_strain_energy_at_peak"] > 0.01
+flagged = "not_quasi_static" in r["flags"]
+print("%s: platen ratio %.3f, kinetic/strain %.2g, flags %s" % (sys.argv[1].split("/runs/")[-1], r["platen_stress_ratio_at_peak"],
+      r["kinetic_to_strain_energy_at_peak"], r["flags"]))
+sys.exit(0 if moving == flagged else "not_quasi_static does not match the platen ratio and energy at the peak")
+PY
+done
 echo "ok: $n commands of the tutorial ran as printed"

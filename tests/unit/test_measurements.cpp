@@ -175,9 +175,22 @@ TEST_CASE("flags: a stage of zero width is flagged", "[measurements]") {
 TEST_CASE("suite table: the interior and ISRM figures have rows, each test's flags are listed", "[measurements]") {
   const suite::Properties p{{"young_modulus", 66e9}, {"young_modulus_interior", 51e9}, {"secant_modulus_at_half_peak", 84e9}};
   const std::string md = suite::table({"jiang_bond"}, {p}, YAML::Node());
-  CHECK_THAT(md, Catch::Contains("| E, interior strain [GPa] | 51 |") && Catch::Contains("| secant modulus at 50 % of UCS [GPa] | 84 |"));
+  CHECK_THAT(md, Catch::Contains("| E, interior [GPa] | 51 |") && Catch::Contains("| secant modulus at 50 % of UCS [GPa] | 84 |"));
   Json report = Json::object();
   CHECK(suite::flags_text(report) == "–");
   report["flags"] = Json::array({"second_peak", "zero_width_stage"});
   CHECK(suite::flags_text(report) == "second_peak, zero_width_stage");
+}
+
+TEST_CASE("interior stress: the area of a disc inside a rectangle, against the closed forms", "[measurements]") {
+  const double r = 2e-3, full = M_PI * r * r;
+  const Vec2 lo(0, 0), hi(0.1, 0.1);
+  CHECK(disc_area_in_rectangle(Vec2(0.05, 0.05), r, lo, hi) == full);
+  CHECK(disc_area_in_rectangle(Vec2(-0.05, 0.05), r, lo, hi) == 0);
+  CHECK(disc_area_in_rectangle(Vec2(0, 0.05), r, lo, hi) == Approx(full / 2).epsilon(1e-6));   // centre on an edge
+  CHECK(disc_area_in_rectangle(Vec2(0, 0), r, lo, hi) == Approx(full / 4).epsilon(1e-6));      // on a corner
+  // A segment: the centre h inside the edge, the part beyond it r²·acos(h/r) − h·√(r² − h²) is outside.
+  const double h = 0.7 * r, segment = r * r * std::acos(h / r) - h * std::sqrt(r * r - h * h);
+  CHECK(disc_area_in_rectangle(Vec2(0.05, 0.1 - h), r, lo, hi) == Approx(full - segment).epsilon(1e-6));
+  CHECK(disc_area_in_rectangle(Vec2(h, 0.05), r, lo, hi) == Approx(full - segment).epsilon(1e-6));
 }
