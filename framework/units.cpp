@@ -113,13 +113,15 @@ std::string si_name(const Dim& d) {
     std::string& s = e > 0 ? num : den;
     if (!s.empty()) s += "*";
     s += name;
-    if (std::abs(e) != 1) s += "^" + std::to_string(std::abs(e));
+    // Appended piece by piece: "^" + std::to_string(…) trips GCC 12's -Wrestrict (a false positive in its
+    // inlined insert), and a fresh build must show no warning.
+    if (std::abs(e) != 1) s.append("^").append(std::to_string(std::abs(e)));
   };
   add("kg", d.mass);
   add("m", d.length);
   add("s", d.time);
   add("rad", d.angle);
-  if (num.empty()) num = "1";
+  if (num.empty()) num.push_back('1');
   return den.empty() ? num : num + "/" + den;
 }
 

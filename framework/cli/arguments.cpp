@@ -57,42 +57,42 @@ Args parse_args(int argc, char** argv) {
     c->add_option("--seeds", a.seeds, "seeds: a count N, or a,b,c")->delimiter(',')->allow_extra_args(false);
   };
 
-  CLI::App* run = app.add_subcommand("run", "run a scenario (.yaml or .lua) into a run folder, or a suite (`suite:`): every test, one table");
+  CLI::App* run = app.add_subcommand("run", "run a scenario (.yaml or .lua) into a run folder (report.md/.json/.svg, curve.csv, series.csv, run.h5, crack maps; framework/RUN_FOLDER.md), or a suite (`suite:`): every test, one table (suite.md, suite.json, suite.svg, a folder per test)");
   file(run, "SCENARIO", "the scenario or suite file");
   out(run), sets(run), threads(run), quiet(run), jobs(run), engine(run), lua(run);
-  CLI::App* compare = app.add_subcommand("compare", "run a scenario or suite once per law on the identical specimen, side by side");
+  CLI::App* compare = app.add_subcommand("compare", "run a scenario or suite once per law on the identical specimen, side by side (compare.md, compare.json, compare.svg, cracks.svg, a run folder per law)");
   file(compare, "SCENARIO", "the scenario or suite file");
   compare->add_option("--laws", a.laws, "the laws, a,b[,c]")->delimiter(',')->allow_extra_args(false)->required();
   out(compare), sets(compare), threads(compare), quiet(compare), jobs(compare), engine(compare);
   CLI::App* check = app.add_subcommand("check", "validate a scenario, suite, sweep, tradeoff or calibrate file: exit 0, or 2 with the error");
   file(check, "FILE", "the file");
   sets(check), lua(check), calibration(check);
-  CLI::App* sweep = app.add_subcommand("sweep", "a scenario over a table of values and seeds (a `sweep:` file); run again, it resumes");
+  CLI::App* sweep = app.add_subcommand("sweep", "a scenario over a table of values and seeds (a `sweep:` file) into sweep.md, sweep.csv, sweep.json, sweep.svg and a run folder per point; run again, it resumes");
   file(sweep, "FILE", "the sweep file");
   out(sweep), sets(sweep), quiet(sweep), engine(sweep);
   sweep->add_option("--jobs", a.jobs, "runs at once (local engine)")->check(CLI::Range(1, 1000000));
-  CLI::App* tradeoff = app.add_subcommand("tradeoff", "speed against error of each setting (a `tradeoff:` file)");
+  CLI::App* tradeoff = app.add_subcommand("tradeoff", "speed against error of each setting (a `tradeoff:` file) into tradeoff.md, tradeoff.json, tradeoff.csv, tradeoff.svg");
   file(tradeoff, "FILE", "the tradeoff file");
   out(tradeoff), sets(tradeoff), quiet(tradeoff);
   tradeoff->add_option("--jobs", a.jobs, "runs at once")->check(CLI::Range(1, 1000000));
-  CLI::App* calibrate = app.add_subcommand("calibrate", "fit a suite to lab targets (a `calibrate:` file, or SUITE --targets FILE --free ...)");
+  CLI::App* calibrate = app.add_subcommand("calibrate", "fit a suite to lab targets (a `calibrate:` file, or SUITE --targets FILE --free ...) into result.md, result.yaml (the law file), calibrate.csv, calibrate.log, state.json, convergence.svg");
   file(calibrate, "FILE", "the calibrate file, or a suite with --targets and --free");
   out(calibrate), sets(calibrate), quiet(calibrate), engine(calibrate), calibration(calibrate);
   calibrate->add_option("--jobs", a.jobs, "suite runs at once")->check(CLI::Range(1, 1000000));
   calibrate->add_flag("--resume", a.resume, "continue the calibration in --out from its state.json");
   calibrate->add_option("--max-evals", a.max_evals, "evaluations at most (overrides the file's)")->check(CLI::Range(1, 1000000));
-  CLI::App* resume = app.add_subcommand("resume", "continue a killed run from its checkpoint");
+  CLI::App* resume = app.add_subcommand("resume", "continue a killed run from its checkpoint, in its own run folder");
   file(resume, "RUN_FOLDER", "the run folder");
   threads(resume), quiet(resume);
-  CLI::App* contact = app.add_subcommand("contact", "the two-particle contact test");
+  CLI::App* contact = app.add_subcommand("contact", "the two-particle contact test into contact.csv, contact.svg, events.csv, summary.json; the breaks on stdout");
   file(contact, "TEST", "the contact-test file");
-  out(contact), sets(contact);
-  CLI::App* list = app.add_subcommand("list", "every component with its parameter table");
+  out(contact), sets(contact), quiet(contact);
+  CLI::App* list = app.add_subcommand("list", "every component with its parameter table, on stdout");
   list->add_option("KIND", a.scenario,
                    "scenario, packer, contact_law, controller, recorder, modifier, suite, sweep, tradeoff, calibrate or contact_test");
-  CLI::App* bench = app.add_subcommand("bench", "run a benchmark and print particles, contacts, steps and time per particle-step");
+  CLI::App* bench = app.add_subcommand("bench", "run a benchmark and print particles, contacts, steps and time per particle-step on stdout (no files)");
   file(bench, "SCENARIO", "the benchmark scenario (default: scenarios/bench/granular_10k.yaml)", false);
-  sets(bench), threads(bench);
+  sets(bench), threads(bench), quiet(bench);
   bench->add_flag("--json", a.json, "the figures as JSON");
 
   try {

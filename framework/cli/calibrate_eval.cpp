@@ -26,7 +26,7 @@ std::string exact(double v) {
 
 std::string cache_key(const std::vector<double>& x) {
   std::string k;
-  for (double v : x) k += (k.empty() ? "" : ",") + exact(v);
+  for (double v : x) k.append(k.empty() ? "" : ",").append(exact(v));  // not "," + …: GCC 12's -Wrestrict
   return k;
 }
 

@@ -2,11 +2,11 @@
 # Runs a command against a single-node Slurm cluster of its own on loopback: munged, slurmctld and slurmd
 # started in the foreground as this script's children, with every file in a temporary folder (SLURM_CONF
 # points there), and stopped when the command ends. For the tests of `--engine slurm`; needs Debian's munge,
-# slurmctld, slurmd and slurm-client (.ci/setup installs them) and root (slurmd starts jobs as their user).
+# slurmctld, slurmd and slurm-client (.ci/setup tests installs them) and root (slurmd starts jobs as their user).
 #   tests/slurm/with_cluster.sh COMMAND [ARGS...]
 set -euo pipefail
 for tool in munged slurmctld slurmd sbatch squeue scontrol sinfo; do
-  command -v "$tool" >/dev/null || { echo "with_cluster.sh: $tool is not installed (run .ci/setup)" >&2; exit 3; }
+  command -v "$tool" >/dev/null || { echo "with_cluster.sh: $tool is not installed (run .ci/setup tests)" >&2; exit 3; }
 done
 if [ "$(id -u)" -ne 0 ]; then
   echo "with_cluster.sh: needs root (slurmd starts each job as its user); run the Slurm test as root" >&2

@@ -235,6 +235,26 @@ TEST_CASE("cli: --help lists the commands, COMMAND --help its options, --version
   auto version = test::run_cli("--version");
   CHECK(version.status == 0);
   CHECK_THAT(version.output, Catch::StartsWith("rockdem " ROCKDEM_VERSION));
+  // One command line: an option means the same in every command that takes it, and every command that runs
+  // takes --quiet; each command's help says what it writes.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> takes = {
+      {"run", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
+      {"compare", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
+      {"sweep", {"--out", "--set", "--quiet", "--jobs"}},
+      {"tradeoff", {"--out", "--set", "--quiet", "--jobs"}},
+      {"calibrate", {"--out", "--set", "--quiet", "--jobs"}},
+      {"resume", {"--threads", "--quiet"}},
+      {"contact", {"--out", "--set", "--quiet"}},
+      {"bench", {"--set", "--threads", "--quiet"}},
+      {"check", {"--set"}}};
+  for (const auto& [command, options] : takes) {
+    auto h = test::run_cli(command + " --help");
+    INFO(command << " --help: " << h.output);
+    CHECK(h.status == 0);
+    for (const auto& o : options) CHECK_THAT(h.output, Catch::Contains("  " + o + " "));
+  }
+  for (const char* writes : {"report.md", "compare.md", "sweep.md", "tradeoff.md", "result.yaml", "contact.csv", "on stdout (no files)"})
+    CHECK_THAT(help.output, Catch::Contains(writes));
   for (const char* bad : {"run", "run a.yaml --jobs 0", "run a.yaml --bogus", "sweep a.yaml --engine pbs", "frobnicate"}) {
     auto r = test::run_cli(bad);
     INFO(bad << ": " << r.output);
