@@ -27,13 +27,19 @@ double stress_at(const std::vector<double>& time, const std::vector<double>& str
   return stress[k - 1] + w * (stress[k] - stress[k - 1]);
 }
 
-// A crack map: the discs (final positions), the specimen's outline, the flaws, each micro-crack across its contact point (blue
-// opening, red shear), the macro-cracks' paths numbered with their type, and a scale bar. Breaks after
-// `until` (time) are left out, so that maps at the marked stresses show the cracks in sequence.
+// A crack map: the discs (at `xy`, a stored frame, or their final positions), the specimen's outline, the flaws, each
+// micro-crack across its contact point at its break (blue opening, red shear), the macro-cracks' paths numbered with
+// their type, and a scale bar. Breaks after `until` (time) are left out, so that maps at the marked stresses show the
+// cracks in sequence.
 std::string crack_map(const Simulation& sim, const std::vector<analysis::MicroCrack>& micro,
                       const std::vector<double>& micro_time, const analysis::CrackReport& rep, double until,
-                      const std::string& title) {
-  const Particles& p = sim.scene.particles;
+                      const std::string& title, const std::vector<float>* xy = nullptr) {
+  Particles moved;
+  if (xy) {
+    moved = sim.scene.particles;
+    for (size_t i = 0; i < moved.size(); ++i) moved.pos[i] = Vec2((*xy)[2 * i], (*xy)[2 * i + 1]);
+  }
+  const Particles& p = xy ? moved : sim.scene.particles;
   Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.fixed[i] == (fix_x | fix_y | fix_rotation)) continue;  // frozen outside the box: not the specimen
@@ -256,22 +262,45 @@ void crack_section(Json& json, std::ostringstream& md, const Simulation& sim, co
   if (!rep.coalescences.empty()) marks.push_back({"coalescence", "coalescence", rep.coalescences.front().stress});
   if (number(key::sigma_ci) > 0) marks.push_back({"sigma_ci", "σ_ci", number(key::sigma_ci)});
   if (number(key::sigma_cd) > 0) marks.push_back({"sigma_cd", "σ_cd", number(key::sigma_cd)});
+  // Each map draws the discs from the stored frame nearest its moment, and says how far that frame is from it in
+  // axial strain, as a share of the peak strain.
+  const std::vector<double>* strain = in.strain;
+  double farthest = 0;
+  auto percent = [](double share) {
+    std::ostringstream o;
+    o.precision(2);
+    o << 100 * share;
+    return o.str();
+  };
+  auto map_at = [&](const std::string& file, const std::string& name, double at_stress, size_t k) {
+    const PositionFrames::Frame* f = in.frames ? in.frames->nearest(k, p.size()) : nullptr;
+    std::ostringstream title;
+    title.precision(4);
+    title << "at " << name << ", " << at_stress / 1e6 << " MPa";
+    if (f && strain && f->point < strain->size() && std::abs((*strain)[peak]) > 0) {
+      const double gap = std::abs((*strain)[f->point] - (*strain)[k]) / std::abs((*strain)[peak]);
+      farthest = std::max(farthest, gap);
+      title << "; discs as " << (f->point == k ? "at that moment" : "at " + percent(gap) + " % of the peak strain from it");
+    } else {
+      title << "; discs at their final positions";
+    }
+    write_whole(in.dir + "/cracks_at_" + file + ".svg", crack_map(sim, micro, micro_time, rep, time[k], title.str(), f ? &f->xy : nullptr));
+  };
   md << "\nCrack maps, in sequence:";
   for (const Mark& m : marks) {
     size_t k = 0;
     while (k < peak && stress[k] < m.stress) ++k;
-    std::ostringstream title;
-    title.precision(4);
-    title << "at " << m.name << ", " << m.stress / 1e6 << " MPa";
-    write_whole(in.dir + "/cracks_at_" + m.file + ".svg", crack_map(sim, micro, micro_time, rep, time[k], title.str()));
+    map_at(m.file, m.name, m.stress, k);
     md << " [" << m.name << "](cracks_at_" << m.file << ".svg),";
   }
-  std::ostringstream title;
-  title.precision(4);
-  title << "at the peak, " << stress[peak] / 1e6 << " MPa";
-  write_whole(in.dir + "/cracks_at_peak.svg", crack_map(sim, micro, micro_time, rep, time[peak], title.str()));
+  map_at("peak", "the peak", stress[peak], peak);
   write_whole(in.dir + "/cracks.svg", crack_map(sim, micro, micro_time, rep, 1e300, "at the end of the test"));
   md << " [peak](cracks_at_peak.svg), and at the end:\n\n![the macro-cracks, numbered and classified](cracks.svg)\n";
+  if (in.frames && in.frames->size() > 0)
+    md << "\nEach map draws the discs where they were at the stored frame nearest its moment (" << in.frames->size()
+       << " frames through the phase); the farthest is " << percent(farthest) << " % of the peak strain from its moment.\n";
+  else
+    md << "\nThe maps draw the discs at their final positions (no frames were stored).\n";
 }
 
 }  // namespace rockdem

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "components/analysis/cracks.hpp"
+#include "components/recorders/position_frames.hpp"
 #include "framework/config.hpp"
 #include "framework/json.hpp"
 #include "framework/simulation.hpp"
@@ -24,6 +25,8 @@ struct CrackInputs {
   size_t first_event = 0;                    // the breaks of the analysed phase start here
   const std::vector<double>* time = nullptr;    // the analysed curve's points: time and stress
   const std::vector<double>* stress = nullptr;
+  const std::vector<double>* strain = nullptr;     // the curve's axial strain, for how far a map's frame is from its moment
+  const PositionFrames* frames = nullptr;          // the discs' positions through the phase (null: the final ones)
   double mean_diameter = 0;
   std::string dir;
 };

@@ -131,6 +131,7 @@ class Report final : public Recorder {
     platen_ratio_.push_back(m.stress_bottom != 0 ? m.stress_top / m.stress_bottom : 0);
     time_.push_back(s.time);
     energy_ratio_.push_back(m.strain_energy > 0 ? m.kinetic_energy / m.strain_energy : 0);
+    frames_.add(curve_.axial_stress.size() - 1, s.particles);
     if (csv_.is_open()) {
       csv_.row().precision(17);
       write_curve_row(csv_.row(), columns());
@@ -162,7 +163,7 @@ class Report final : public Recorder {
       md << "\nThe curve could not be analysed: " << ex.what() << "\n";
     }
     quasi_static(json, md);
-    crack_section(json, md, sim, {first_event_, &time_, &curve_.axial_stress, mean_diameter_, dir_}, cracks_);
+    crack_section(json, md, sim, {first_event_, &time_, &curve_.axial_stress, &curve_.axial_strain, &frames_, mean_diameter_, dir_}, cracks_);
     write_json(dir_ + "/report.json", json);
     write_whole(dir_ + "/report.md", md.str());
   }
@@ -407,6 +408,7 @@ class Report final : public Recorder {
   double mean_diameter_ = 0, grain_density_ = 0;
   bool started_ = false;
   CsvWriter csv_;
+  PositionFrames frames_;  // for the crack maps at their moments (after a resume, from the resume on)
 };
 
 }  // namespace

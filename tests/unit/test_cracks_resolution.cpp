@@ -122,3 +122,30 @@ TEST_CASE("cracks: two flaws bridged tip to tip coalesce alike at every resoluti
     CHECK(r.coalescences[0].step == 10 + n - 1);  // the break that closed the bridge
   }
 }
+
+TEST_CASE("crack maps: the position frames cover the whole phase evenly, whatever its length", "[cracks]") {
+  Particles p;
+  p.add(Vec2(0, 0), 1e-3);
+  for (const size_t points : {size_t(10), size_t(256), size_t(257), size_t(5000), size_t(38100)}) {
+    PositionFrames frames;
+    for (size_t k = 0; k < points; ++k) {
+      p.pos[0] = Vec2(double(k), 0);
+      frames.add(k, p);
+    }
+    INFO(points << " record points, " << frames.size() << " frames");
+    CHECK(frames.size() <= PositionFrames::cap + 1);
+    CHECK(frames.size() >= std::min(points, PositionFrames::cap / 2));
+    // Every point has a frame within 1/cap of the phase (half the spacing, which is 2/cap at most, or the latest
+    // point, for the tail), and that frame holds
+    // the positions of its own point.
+    size_t worst = 0;
+    for (size_t k = 0; k < points; ++k) {
+      const PositionFrames::Frame* f = frames.nearest(k, 1);
+      REQUIRE(f != nullptr);
+      CHECK(double(f->xy[0]) == double(f->point));
+      worst = std::max(worst, f->point > k ? f->point - k : k - f->point);
+    }
+    CHECK(double(worst) <= double(points) / double(PositionFrames::cap) + 1);
+    CHECK(frames.nearest(0, 2) == nullptr);  // a frame of another disc count is not this scene's
+  }
+}
