@@ -3,6 +3,8 @@
 # and seeds), so that discs and clumps compare for this law as calibrate_jiang_clumps.yaml compares them for
 # jiang_bond. The start is laws/parallel_bond_clumps.yaml (the disc set with both moduli scaled by 69/122).
 #   rockdem calibrate scenarios/ldb/calibrate_parallel_bond_clumps.yaml --jobs 2
+# Measured 2026-12-23 (18 points, 45 min): best objective 62.5 at σ̄_t 52 MPa, UCS 107 ± 3 MPa, DT 11.0 ± 0.9 MPa,
+# UCS/DT 9.8; scenarios/ldb/measured/calibrate_parallel_bond_clumps/ and measured/clumps/README.md.
 calibrate: ldb_calibrate_parallel_bond_clumps
 description: parallel_bond on two-disc clumps against the Lac du Bonnet suite
 suite: suite_clumps.yaml
@@ -26,5 +28,5 @@ constraints:
   - {figure: broken_bond_fraction_at_half_peak, max: 0.02}
   - {figure: admissible, equals: true}
 algorithm: cobyla
-max_evals: 10
+max_evals: 18
 tolerance: 1.0e-3

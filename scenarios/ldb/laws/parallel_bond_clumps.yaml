@@ -3,7 +3,8 @@
 # factor laws/jiang_bond_clumps.yaml took (clumps have more contacts per body, so the same springs make a stiffer
 # specimen). The parallel bond's own measurement on clumps (E 116 GPa at 92 and 62 GPa, measured/clumps/README.md)
 # would give 69/116; the calibration frees both moduli, so the start only sets where it begins. Strengths, their
-# scatter and the bond radius are the disc set's. Not calibrated.
+# scatter and the bond radius are the disc set's. Not calibrated: the calibration from it (18 points, best objective
+# 62.5: UCS 107 ± 3 MPa, DT 11.0 ± 0.9 MPa, φ 38°) is in scenarios/ldb/measured/clumps/README.md.
 description: parallel_bond on two-disc clumps (specimen_clumps.yaml), the disc set with both moduli scaled by 69/122
 contact_law:
   name: parallel_bond
