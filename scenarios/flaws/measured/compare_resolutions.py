@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """What the flaw sweeps measure at each resolution, side by side (resolution.md).
 
-For each sweep.csv given as DISCS=PATH: per law and flaw angle, the peak stress and the first-crack stress
+For each sweep.csv given as DISCS=PATH (or DISCS=PATH#ANGLE for a sweep whose flaw angle is set, not an axis): per law and flaw angle, the peak stress and the first-crack stress
 (mean ± sd over the seeds), in how many seeds the first crack (the first macro-crack that did not start far from
 the flaws) started at a tip (wing, anti-wing, coplanar or oblique secondary), the macro-crack count, and for the
 double flaw the coalescence share and categories.
-  /usr/bin/python3 scenarios/flaws/measured/compare_resolutions.py OUT.md 827=a/sweep.csv 3308=b/sweep.csv ...
+  /usr/bin/python3 scenarios/flaws/measured/compare_resolutions.py OUT.md 827=a/sweep.csv "13230=b/sweep.csv#45 deg" ...
 """
 import sys
 
@@ -27,7 +27,10 @@ def main(out, specs):
     frames = []
     for spec in specs:
         discs, path = spec.split("=", 1)
+        path, _, angle = path.partition("#")
         d = pd.read_csv(path)
+        if "vars.angle" not in d.columns:
+            d["vars.angle"] = angle
         d["discs"] = int(discs)
         frames.append(d)
     d = pd.concat(frames)
