@@ -354,7 +354,8 @@ RunResult Scenario::run_from(const RunOptions& opt, bool resuming) {
       resume_at.ref.width = saved.at("ref_width");
       resume_at.ref.height = saved.at("ref_height");
       resume_at.ref.valid = saved.at("ref_valid") != 0;
-      // A checkpoint from before the interior stress has no area: that resume measures the interior strain only.
+      // A checkpoint from before the interior stress has no area; 0 leaves the interior stress unmeasured (a
+      // report's curve.csv from then has fewer columns, and its resume is refused when the report reads it back).
       if (saved.count("ref_interior_area")) resume_at.ref.interior_area = saved.at("ref_interior_area");
       resume_at.peak = saved.at("peak");
       std::pair<const char*, std::vector<uint32_t>*> followed[4] = {{"ref_left:", &resume_at.ref.left},

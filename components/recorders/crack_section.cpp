@@ -268,8 +268,7 @@ void crack_section(Json& json, std::ostringstream& md, const Simulation& sim, co
   double farthest = 0;
   auto percent = [](double share) {
     std::ostringstream o;
-    o.precision(2);
-    o << 100 * share;
+    o << std::fixed << std::setprecision(share < 0.1 ? 2 : 0) << 100 * share;
     return o.str();
   };
   auto map_at = [&](const std::string& file, const std::string& name, double at_stress, size_t k) {
@@ -277,12 +276,16 @@ void crack_section(Json& json, std::ostringstream& md, const Simulation& sim, co
     std::ostringstream title;
     title.precision(4);
     title << "at " << name << ", " << at_stress / 1e6 << " MPa";
-    if (f && strain && f->point < strain->size() && std::abs((*strain)[peak]) > 0) {
+    if (!f) {
+      title << "; discs at their final positions";
+    } else if (f->point == k) {
+      title << "; discs as at that moment";
+    } else if (strain && f->point < strain->size() && k < strain->size() && std::abs((*strain)[peak]) > 0) {
       const double gap = std::abs((*strain)[f->point] - (*strain)[k]) / std::abs((*strain)[peak]);
       farthest = std::max(farthest, gap);
-      title << "; discs as " << (f->point == k ? "at that moment" : "at " + percent(gap) + " % of the peak strain from it");
+      title << "; discs as at " << percent(gap) << " % of the peak strain from it";
     } else {
-      title << "; discs at their final positions";
+      title << "; discs as " << (f->point > k ? f->point - k : k - f->point) << " record points from it";
     }
     write_whole(in.dir + "/cracks_at_" + file + ".svg", crack_map(sim, micro, micro_time, rep, time[k], title.str(), f ? &f->xy : nullptr));
   };

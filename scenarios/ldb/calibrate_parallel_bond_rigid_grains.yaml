@@ -3,6 +3,8 @@
 # same free keys and ranges, figures, constraints and seeds), so that this law's routes compare as jiang_bond's do.
 # The start is the clump calibration's best point.
 #   rockdem calibrate scenarios/ldb/calibrate_parallel_bond_rigid_grains.yaml --jobs 2
+# Measured 2026-12-23 (16 points, 8.7 min): best objective 40.0, UCS 148 ± 15 MPa, DT 6.9 ± 0.9 MPa, UCS/DT 21.5,
+# φ 48.5°; scenarios/ldb/measured/calibrate_parallel_bond_rigid_grains/ and measured/rigid_grains/README.md.
 calibrate: ldb_calibrate_parallel_bond_rigid_grains
 description: parallel_bond on rigid 2.5 mm grains against the Lac du Bonnet suite
 suite: suite_rigid_grains.yaml

@@ -2,7 +2,8 @@
 # grain of the disc specimen one rigid clump, bonds on grain boundaries only), the start of
 # calibrate_parallel_bond_rigid_grains.yaml: the best point of the clump calibration (calibrate_parallel_bond_clumps,
 # eval 15, rounded), since a 2.5 mm grain at 827 discs holds about two discs, as a two-disc clump does. Not calibrated
-# for these grains; what the calibration from it found: scenarios/ldb/measured/rigid_grains/README.md.
+# for these grains: the calibration from it (16 points, best objective 40.0: UCS 148 ± 15 MPa, DT 6.9 ± 0.9 MPa,
+# φ 48.5°) is in scenarios/ldb/measured/rigid_grains/README.md.
 description: parallel_bond on rigid 2.5 mm grains, the clump calibration's best point
 contact_law:
   name: parallel_bond
