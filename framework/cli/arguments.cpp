@@ -36,9 +36,10 @@ Args parse_args(int argc, char** argv) {
   auto threads = [&](CLI::App* c) {
     c->add_option("--threads", a.threads, "threads of the contact loop (results are bit-identical)")->check(CLI::Range(1, 1000000));
   };
+  auto cache = [&](CLI::App* c) { c->add_option("--specimen-cache", a.specimen_cache, "where built specimens are kept and reused"); };
   auto jobs = [&](CLI::App* c) {
     c->add_option("--jobs", a.jobs, "runs at once, each in its own process")->check(CLI::Range(1, 1000000));
-    c->add_option("--specimen-cache", a.specimen_cache, "where built specimens are kept and reused");
+    cache(c);
   };
   auto engine = [&](CLI::App* c) {
     c->add_option("--engine", a.engine, "where the runs go: local (a process pool) or slurm (one job array)")
@@ -69,7 +70,7 @@ Args parse_args(int argc, char** argv) {
   sets(check), lua(check), calibration(check);
   CLI::App* sweep = app.add_subcommand("sweep", "a scenario over a table of values and seeds (a `sweep:` file) into sweep.md, sweep.csv, sweep.json, sweep.svg and a run folder per point; run again, it resumes");
   file(sweep, "FILE", "the sweep file");
-  out(sweep), sets(sweep), quiet(sweep), engine(sweep);
+  out(sweep), sets(sweep), threads(sweep), quiet(sweep), engine(sweep), cache(sweep);
   sweep->add_option("--jobs", a.jobs, "runs at once (local engine)")->check(CLI::Range(1, 1000000));
   CLI::App* tradeoff = app.add_subcommand("tradeoff", "speed against error of each setting (a `tradeoff:` file) into tradeoff.md, tradeoff.json, tradeoff.csv, tradeoff.svg");
   file(tradeoff, "FILE", "the tradeoff file");
@@ -77,7 +78,7 @@ Args parse_args(int argc, char** argv) {
   tradeoff->add_option("--jobs", a.jobs, "runs at once")->check(CLI::Range(1, 1000000));
   CLI::App* calibrate = app.add_subcommand("calibrate", "fit a suite to lab targets (a `calibrate:` file, or SUITE --targets FILE --free ...) into result.md, result.yaml (the law file), calibrate.csv, calibrate.log, state.json, convergence.svg");
   file(calibrate, "FILE", "the calibrate file, or a suite with --targets and --free");
-  out(calibrate), sets(calibrate), quiet(calibrate), engine(calibrate), calibration(calibrate);
+  out(calibrate), sets(calibrate), threads(calibrate), quiet(calibrate), engine(calibrate), cache(calibrate), calibration(calibrate);
   calibrate->add_option("--jobs", a.jobs, "suite runs at once")->check(CLI::Range(1, 1000000));
   calibrate->add_flag("--resume", a.resume, "continue the calibration in --out from its state.json");
   calibrate->add_option("--max-evals", a.max_evals, "evaluations at most (overrides the file's)")->check(CLI::Range(1, 1000000));

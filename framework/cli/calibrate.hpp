@@ -27,6 +27,8 @@ struct CalibrateOptions {
   SlurmSettings slurm;
   bool resume = false;
   bool quiet = false;
+  int threads = 1;                // each suite run's contact-loop threads
+  std::string specimen_cache;     // default: shared_specimen_cache(out_dir)
   int max_evals = 0;              // > 0 overrides the file's
   // The short form: `rockdem calibrate SUITE --targets FILE --free key=lo:hi[:log],...`.
   std::string targets;

@@ -204,7 +204,7 @@ Evaluation evaluate(const Spec& s, const CalibrateOptions& opt, const std::strin
   write_json((edir / "params.json").string(), params);
 
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string cache = shared_specimen_cache(dir);
+  const std::string cache = opt.specimen_cache.empty() ? shared_specimen_cache(dir) : opt.specimen_cache;
   std::vector<ChildRun> runs;
   std::vector<size_t> which;  // seed index of each run
   for (size_t k = 0; k < s.seeds.size(); ++k) {
@@ -214,7 +214,8 @@ Evaluation evaluate(const Spec& s, const CalibrateOptions& opt, const std::strin
     if (status.is_object() && (status.value("exit", -1) != 0 || fs::is_regular_file(sd / "suite.md"))) continue;  // done
     fs::remove_all(sd);
     ChildRun c;
-    c.args = {"run", s.suite, "--out", sd.string(), "--quiet", "--specimen-cache", cache, "--set", "seed=" + seed};
+    c.args = {"run", s.suite, "--out", sd.string(), "--quiet", "--threads", std::to_string(opt.threads), "--specimen-cache", cache,
+              "--set", "seed=" + seed};
     for (const auto& set : s.sets) c.args.insert(c.args.end(), {"--set", set});
     for (size_t j = 0; j < s.free.size(); ++j) c.args.insert(c.args.end(), {"--set", s.free[j].key + "=" + exact(x[j])});
     c.output = c.log = (edir / ("seed_" + seed + ".stderr")).string();

@@ -187,6 +187,8 @@ CalibrateOptions calibrate_options(const Args& a) {
   engine_from(a, o);
   o.jobs = a.jobs;
   o.quiet = a.quiet;
+  o.threads = a.threads;
+  o.specimen_cache = a.specimen_cache;
   o.resume = a.resume;
   o.max_evals = a.max_evals;
   o.targets = a.targets;
@@ -266,6 +268,8 @@ int main(int argc, char** argv) {
       o.sets = a.sets;
       o.jobs = a.jobs;
       o.quiet = a.quiet;
+      o.threads = a.threads;
+      o.specimen_cache = a.specimen_cache;
       engine_from(a, o);
       const std::string dir = run_sweep(a.scenario, o);
       std::fprintf(stderr, "sweep folder: %s (sweep.md, sweep.csv, sweep.json%s)\n", dir.c_str(),

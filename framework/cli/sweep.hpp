@@ -26,6 +26,8 @@ struct SweepOptions {
   int jobs = 1;                   // local: runs at once
   SlurmSettings slurm;            // from the command line: a partition or account given overrides the file's
   bool quiet = false;
+  int threads = 1;                // each run's contact-loop threads
+  std::string specimen_cache;     // default: shared_specimen_cache(out_dir)
 };
 
 // Validates the file and builds the first point's scenario (nothing runs): ConfigError on the first mistake.

@@ -142,3 +142,16 @@ TEST_CASE("sweep: a sweep killed halfway resumes with only the points it had not
   CHECK(j["points"][0]["ucs"]["n"] == 2);
   CHECK(j["points"][1]["ucs"]["n"] == 2);
 }
+
+TEST_CASE("sweep: --threads and --specimen-cache are taken, and two threads a run give one thread's table", "[sweep][cli]") {
+  const std::string root = test::temp_dir("sweep_threads");
+  auto one = test::run_cli("sweep " + dir + "small.yaml --jobs 2 --quiet --out " + root + "/one");
+  auto two = test::run_cli("sweep " + dir + "small.yaml --jobs 2 --quiet --threads 2 --specimen-cache " + root + "/cache --out " + root + "/two");
+  INFO(one.output << two.output);
+  REQUIRE(one.status == 0);
+  REQUIRE(two.status == 0);
+  // The figures, not the wall times: sweep.csv has no timing column. (The small sweep's lattice is built in place,
+  // so its runs put nothing in the cache.)
+  CHECK(test::read_text(root + "/one/sweep.csv") == test::read_text(root + "/two/sweep.csv"));
+  CHECK(test::read_text(root + "/one/points/p002-seed2/events.csv") == test::read_text(root + "/two/points/p002-seed2/events.csv"));
+}

@@ -240,9 +240,9 @@ TEST_CASE("cli: --help lists the commands, COMMAND --help its options, --version
   const std::vector<std::pair<std::string, std::vector<std::string>>> takes = {
       {"run", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
       {"compare", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
-      {"sweep", {"--out", "--set", "--quiet", "--jobs"}},
+      {"sweep", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
       {"tradeoff", {"--out", "--set", "--quiet", "--jobs"}},
-      {"calibrate", {"--out", "--set", "--quiet", "--jobs"}},
+      {"calibrate", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
       {"resume", {"--threads", "--quiet"}},
       {"contact", {"--out", "--set", "--quiet"}},
       {"bench", {"--set", "--threads", "--quiet"}},
