@@ -74,7 +74,7 @@ Args parse_args(int argc, char** argv) {
   sweep->add_option("--jobs", a.jobs, "runs at once (local engine)")->check(CLI::Range(1, 1000000));
   CLI::App* tradeoff = app.add_subcommand("tradeoff", "speed against error of each setting (a `tradeoff:` file) into tradeoff.md, tradeoff.json, tradeoff.csv, tradeoff.svg");
   file(tradeoff, "FILE", "the tradeoff file");
-  out(tradeoff), sets(tradeoff), quiet(tradeoff);
+  out(tradeoff), sets(tradeoff), threads(tradeoff), quiet(tradeoff), cache(tradeoff);
   tradeoff->add_option("--jobs", a.jobs, "runs at once")->check(CLI::Range(1, 1000000));
   CLI::App* calibrate = app.add_subcommand("calibrate", "fit a suite to lab targets (a `calibrate:` file, or SUITE --targets FILE --free ...) into result.md, result.yaml (the law file), calibrate.csv, calibrate.log, state.json, convergence.svg");
   file(calibrate, "FILE", "the calibrate file, or a suite with --targets and --free");

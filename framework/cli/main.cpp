@@ -283,6 +283,8 @@ int main(int argc, char** argv) {
       o.sets = a.sets;
       o.jobs = a.jobs;
       o.quiet = a.quiet;
+      o.threads = a.threads;
+      o.specimen_cache = a.specimen_cache;
       const std::string dir = run_tradeoff(a.scenario, o);
       std::fprintf(stderr, "tradeoff folder: %s (tradeoff.md, tradeoff.json, tradeoff.csv, tradeoff.svg)\n", dir.c_str());
       return 0;

@@ -21,6 +21,8 @@ struct TradeoffOptions {
   std::vector<std::string> sets;  // handed to every run
   int jobs = 1;
   bool quiet = false;
+  int threads = 1;             // each run's contact-loop threads (the speed figures are at this count)
+  std::string specimen_cache;  // default: shared_specimen_cache(out_dir)
 };
 
 // Validates the file and builds the reference run (nothing runs): ConfigError on the first mistake.

@@ -241,7 +241,7 @@ TEST_CASE("cli: --help lists the commands, COMMAND --help its options, --version
       {"run", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
       {"compare", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
       {"sweep", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
-      {"tradeoff", {"--out", "--set", "--quiet", "--jobs"}},
+      {"tradeoff", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
       {"calibrate", {"--out", "--set", "--threads", "--quiet", "--jobs", "--specimen-cache"}},
       {"resume", {"--threads", "--quiet"}},
       {"contact", {"--out", "--set", "--quiet"}},
