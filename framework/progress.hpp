@@ -22,7 +22,6 @@ class Progress {
   bool enabled_, tty_;
   std::string phase_;
   std::chrono::steady_clock::time_point start_, last_;
-  uint64_t start_step_ = 0;
 };
 
 }  // namespace rockdem
