@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "framework/measure.hpp"
+
 namespace rockdem::analysis {
 
 double contact_tolerance(double gap) { return gap > 0 ? gap : 1e-12; }
@@ -89,24 +91,6 @@ Fabric contact_fabric(const std::vector<Vec2>& normals) {
   return f;
 }
 
-double disc_area_in_rect(const Vec2& c, double r, const Vec2& lo, const Vec2& hi) {
-  if (c.x() - r >= lo.x() && c.x() + r <= hi.x() && c.y() - r >= lo.y() && c.y() + r <= hi.y()) return std::numbers::pi * r * r;
-  if (c.x() + r <= lo.x() || c.x() - r >= hi.x() || c.y() + r <= lo.y() || c.y() - r >= hi.y()) return 0;
-  // Cut by an edge: integrate the clipped vertical chords over x = c.x + r·sin θ, where the chord's
-  // half-length r·cos θ is smooth (no square-root ends); 256 midpoints give the area to ~1e-5 relative.
-  const double t0 = std::asin(std::clamp((lo.x() - c.x()) / r, -1.0, 1.0));
-  const double t1 = std::asin(std::clamp((hi.x() - c.x()) / r, -1.0, 1.0));
-  const int n = 256;
-  const double dt = (t1 - t0) / n;
-  double area = 0;
-  for (int k = 0; k < n; ++k) {
-    const double t = t0 + (k + 0.5) * dt, h = r * std::cos(t);
-    const double y0 = std::max(lo.y(), c.y() - h), y1 = std::min(hi.y(), c.y() + h);
-    if (y1 > y0) area += (y1 - y0) * r * std::cos(t) * dt;
-  }
-  return area;
-}
-
 Spread spread_of(const std::vector<double>& values) {
   Spread s;
   if (values.empty()) return s;
@@ -132,7 +116,7 @@ RegionStats region_stats(const HomogeneityInput& in, const Vec2& lo, const Vec2&
   size_t particle_contacts = 0, floaters = 0, bond_ends = 0;
   std::vector<char> inside(pos.size(), 0);
   for (size_t i = 0; i < pos.size(); ++i) {
-    solid += disc_area_in_rect(pos[i], rad[i], lo, hi);
+    solid += disc_area_in_rectangle(pos[i], rad[i], lo, hi);
     // Half-open, so that a disc on a shared edge belongs to one region only.
     inside[i] = pos[i].x() >= lo.x() && pos[i].x() < hi.x() && pos[i].y() >= lo.y() && pos[i].y() < hi.y();
     if (!inside[i]) continue;

@@ -43,8 +43,7 @@ struct Fabric {
 };
 Fabric contact_fabric(const std::vector<Vec2>& normals);
 
-// Area of the disc (centre c, radius r) inside the rectangle [lo, hi].
-double disc_area_in_rect(const Vec2& c, double r, const Vec2& lo, const Vec2& hi);
+// The area of a disc inside a rectangle: disc_area_in_rectangle (framework/measure.hpp), one for both uses.
 
 struct RegionStats {
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();

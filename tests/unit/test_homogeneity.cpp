@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "components/analysis/homogeneity.hpp"
+#include "framework/measure.hpp"
 
 using namespace rockdem;
 using namespace rockdem::analysis;
@@ -120,11 +121,11 @@ TEST_CASE("contacts: the gap criterion is the bond installer's, walls count, flo
 
 TEST_CASE("porosity: discs clipped to a region, and the hexagonal lattice's 1 − π/(2√3)", "[unit][analysis]") {
   const double r = 1e-3, pi = std::numbers::pi;
-  CHECK(disc_area_in_rect(Vec2(0, 0), r, Vec2(-1, -1), Vec2(1, 1)) == Approx(pi * r * r));
-  CHECK(disc_area_in_rect(Vec2(0, 0), r, Vec2(0, -1), Vec2(1, 1)) == Approx(0.5 * pi * r * r).epsilon(1e-5));
-  CHECK(disc_area_in_rect(Vec2(0, 0), r, Vec2(0, 0), Vec2(1, 1)) == Approx(0.25 * pi * r * r).epsilon(1e-5));
+  CHECK(disc_area_in_rectangle(Vec2(0, 0), r, Vec2(-1, -1), Vec2(1, 1)) == Approx(pi * r * r));
+  CHECK(disc_area_in_rectangle(Vec2(0, 0), r, Vec2(0, -1), Vec2(1, 1)) == Approx(0.5 * pi * r * r).epsilon(1e-5));
+  CHECK(disc_area_in_rectangle(Vec2(0, 0), r, Vec2(0, 0), Vec2(1, 1)) == Approx(0.25 * pi * r * r).epsilon(1e-5));
   // A circular segment: the part beyond x = r/2 is r²(π/3 − √3/4).
-  CHECK(disc_area_in_rect(Vec2(0, 0), r, Vec2(0.5 * r, -1), Vec2(1, 1)) == Approx(r * r * (pi / 3 - std::sqrt(3.0) / 4)).epsilon(1e-4));
+  CHECK(disc_area_in_rectangle(Vec2(0, 0), r, Vec2(0.5 * r, -1), Vec2(1, 1)) == Approx(r * r * (pi / 3 - std::sqrt(3.0) / 4)).epsilon(1e-4));
   const Lattice hex = rows_lattice(60, 60, r, pi / 3, 2 * r);
   std::vector<Vec2> pos = hex.pos;
   HomogeneityInput in;
