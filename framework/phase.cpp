@@ -116,21 +116,29 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
   double peak = resume ? resume->peak : -1e300;
   double measured_fraction = -1, first_ratio = -1;  // progress estimates from the last check
   PhaseOutcome out;
+  // The interior stress costs a pass over the contacts: only for a recorder that reads it, at its record steps.
+  const auto& recorders = hooks.recorders;
+  const bool any_stress = std::any_of(recorders.begin(), recorders.end(), [&](const Recorder* r) { return r->needs_interior_stress(phase.name); });
+  auto interior = [&](Measures& into, bool stress) { stress ? measure_interior(sim, ref, into) : measure_interior(scene, ref, into); };
   Measures m = measure(sim, ref, controllers);
-  measure_interior(sim, ref, m);
+  interior(m, any_stress);
   if (!resume)
     for (Recorder* r : hooks.recorders) r->record(sim, phase.name, m);
 
   while (true) {
     sim.step(controllers);
     const uint64_t n = scene.step - start_step;
-    bool record_now = false;
-    for (Recorder* r : hooks.recorders) record_now = record_now || n % r->interval() == 0;
+    bool record_now = false, stress_now = false;
+    for (Recorder* r : hooks.recorders) {
+      const bool due = n % r->interval() == 0;
+      record_now = record_now || due;
+      stress_now = stress_now || (due && r->needs_interior_stress(phase.name));
+    }
     const bool check_now = n % stop.check_every == 0;
     const bool script_now = phase.script && n % phase.script->every() == 0;
     const auto t_script = script_now ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     if (record_now || script_now || (check_now && needs_measures)) m = measure(sim, ref, controllers);
-    if (record_now) measure_interior(sim, ref, m);  // only where a recorder reads it
+    if (record_now) interior(m, stress_now);  // only where a recorder reads it
     bool script_done = false;
     if (script_now) {
       peak = std::max(peak, m.load);
@@ -217,7 +225,7 @@ PhaseOutcome run_phase(Simulation& sim, Phase& phase, const PhaseHooks& hooks, c
     std::fill(p.omega.begin(), p.omega.end(), 0.0);
   }
   out.last = measure(sim, ref, controllers);
-  measure_interior(sim, ref, out.last);
+  interior(out.last, any_stress);
   // Each recorder also gets the phase's last state, unless it was just recorded.
   for (Recorder* r : hooks.recorders)
       if (out.steps % r->interval() != 0) r->record(sim, phase.name, out.last);

@@ -27,6 +27,8 @@ class Recorder {
   virtual uint64_t stream_bytes() { return 0; }
   // The phase it reports on, when it reports on one ("": all), so that a phase that does not exist is refused.
   virtual std::string phase_named() const { return ""; }
+  // Whether its records in `phase` read the interior stress (a pass over the contacts at each of its record steps).
+  virtual bool needs_interior_stress(const std::string& /*phase*/) const { return false; }
 };
 
 }  // namespace rockdem

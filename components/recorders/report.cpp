@@ -63,6 +63,7 @@ class Report final : public Recorder {
   uint64_t stream_bytes() override { return csv_.is_open() ? csv_.bytes() : 0; }
 
   std::string phase_named() const override { return phase_; }
+  bool needs_interior_stress(const std::string& phase) const override { return phase == phase_; }
   void record(const Simulation& sim, const std::string& phase, const Measures& m) override {
     if (phase != phase_) return;
     const Scene& s = sim.scene;
