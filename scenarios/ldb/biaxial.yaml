@@ -10,6 +10,7 @@ vars:
   r_min: 0.6 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
   r_max: 0.996 mm
   grain_size: 5 mm        # Voronoi grains: only a law file with a group_contact_law on grain_* uses them
+  interaction_range: 1    # bond_installer: also bond pairs within this multiple of r_i + r_j (1: off)
   confining: 10 MPa
 specimen: {packer: load, scenario: specimen.yaml, vars: {r_min: $r_min, r_max: $r_max}}
 recorders:
@@ -17,7 +18,7 @@ recorders:
   - {kind: report, phase: load, every: 50}
 phases:
   - name: bond
-    modifiers: [{kind: voronoi_grains, grain_size: $grain_size}, {kind: bond_installer, gap: 0.01 mm}]
+    modifiers: [{kind: voronoi_grains, grain_size: $grain_size}, {kind: bond_installer, gap: 0.01 mm, interaction_range: $interaction_range}]
     stop: {steps: 1}
   - name: confine
     controllers: [{kind: servo_wall, walls: [left, right, bottom, top], stress: $confining}]

@@ -9,6 +9,7 @@ vars:
   r_min: 0.6 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
   r_max: 0.996 mm
   grain_size: 5 mm        # Voronoi grains: only a law file with a group_contact_law on grain_* uses them
+  interaction_range: 1    # bond_installer: also bond pairs within this multiple of r_i + r_j (1: off)
   confining: 10 MPa
 specimen: {packer: load, scenario: specimen.yaml, vars: {r_min: $r_min, r_max: $r_max}}
 recorders:
@@ -18,7 +19,7 @@ phases:
   - name: bond
     modifiers:
       - {kind: voronoi_grains, grain_size: $grain_size}
-      - {kind: bond_installer, gap: 0.01 mm}
+      - {kind: bond_installer, gap: 0.01 mm, interaction_range: $interaction_range}
       - {kind: remove_walls, walls: [left, right]}
     stop: {steps: 1}
   - name: confine

@@ -9,13 +9,14 @@ vars:
   r_min: 0.6 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
   r_max: 0.996 mm
   grain_size: 5 mm        # Voronoi grains: only a law file with a group_contact_law on grain_* uses them
+  interaction_range: 1    # bond_installer: also bond pairs within this multiple of r_i + r_j (1: off)
 specimen: {packer: load, scenario: specimen_disc.yaml, vars: {r_min: $r_min, r_max: $r_max}}
 recorders:
   - {kind: series, every: 200}
   - {kind: report, phase: load, test: brazilian, every: 20}
 phases:
   - name: bond
-    modifiers: [{kind: voronoi_grains, grain_size: $grain_size}, {kind: bond_installer, gap: 0.01 mm}]
+    modifiers: [{kind: voronoi_grains, grain_size: $grain_size}, {kind: bond_installer, gap: 0.01 mm, interaction_range: $interaction_range}]
     stop: {steps: 1}
   # The platens close on the poles under a seating stress small against the strength (the disc was cut from
   # a box held slightly wider than it).

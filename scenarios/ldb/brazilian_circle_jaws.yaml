@@ -11,6 +11,7 @@ vars:
   r_min: 0.6 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
   r_max: 0.996 mm
   grain_size: 5 mm        # Voronoi grains: only a law file with a group_contact_law on grain_* uses them
+  interaction_range: 1    # bond_installer: also bond pairs within this multiple of r_i + r_j (1: off)
   radius_ratio: 1.5       # the jaw's radius over the disc's (ISRM)
 specimen: {packer: load, scenario: specimen_disc_circle.yaml, vars: {r_min: $r_min, r_max: $r_max}}
 recorders:
@@ -21,7 +22,7 @@ phases:
     modifiers:
       - {kind: jaws, walls: [top, bottom], radius_ratio: $radius_ratio}
       - {kind: voronoi_grains, grain_size: $grain_size}
-      - {kind: bond_installer, gap: 0.01 mm}
+      - {kind: bond_installer, gap: 0.01 mm, interaction_range: $interaction_range}
     stop: {steps: 1}
   # The jaws close on the poles under a seating stress small against the strength.
   - name: seat

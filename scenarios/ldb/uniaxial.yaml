@@ -11,6 +11,7 @@ vars:
   r_min: 0.6 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
   r_max: 0.996 mm
   grain_size: 5 mm        # Voronoi grains: only a law file with a group_contact_law on grain_* uses them
+  interaction_range: 1    # bond_installer: also bond pairs within this multiple of r_i + r_j (1: off)
 specimen: {packer: load, scenario: specimen.yaml, vars: {r_min: $r_min, r_max: $r_max}}
 recorders:
   - {kind: series, every: 200}
@@ -19,7 +20,7 @@ phases:
   - name: bond
     modifiers:
       - {kind: voronoi_grains, grain_size: $grain_size}
-      - {kind: bond_installer, gap: 0.01 mm}     # pairs closer than 0.01 mm (1/60 of the smallest radius) are bonded
+      - {kind: bond_installer, gap: 0.01 mm, interaction_range: $interaction_range}     # pairs closer than 0.01 mm (1/60 of the smallest radius) are bonded
       - {kind: remove_walls, walls: [left, right]}
     stop: {equilibrium: 1.0e-3, max_steps: 50000}
     zero_velocities: true
