@@ -237,9 +237,13 @@ std::string whole_reference(const YAML::Node& v) {
 // `${n}mm`) a reference takes the var's text; `$$` is a literal `$`.
 void substitute_vars(YAML::Node& root, const std::string& path, SourceInfo& src) {
   const YAML::Node vars = root["vars"];
-  if (vars.IsDefined() && !vars.IsMap())
-    throw ConfigError(path + ":" + std::to_string(vars.Mark().line + 1) + ": vars: expected a map of name: value");
   auto loc = [&](const YAML::Mark& m) { return path + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1); };
+  if (vars.IsDefined() && !vars.IsMap()) {
+    YAML::Mark at = vars.Mark();  // an empty value has no place of its own (it may sit at the end of the file): the key's
+    for (const auto& kv : root)
+      if (kv.first.IsScalar() && kv.first.Scalar() == "vars") at = kv.first.Mark();
+    throw ConfigError(loc(at) + ": vars: expected a map of name: value");
+  }
   // The value $name stands for; a var may name another var, but not in a cycle.
   // A var's own text may hold references too (`out: runs/${name}`): it is expanded where it is used, whole or
   // inside a string alike; `depth` stops a cycle through strings (`a: x$a`).
