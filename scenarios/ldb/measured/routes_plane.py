@@ -1,10 +1,11 @@
 """Where every route's points fall against the two strength ratios that bind: routes_plane.svg and a table.
 
-Each point is one parameter set's seed means (seeds 1–5, 827-disc specimens): every evaluation of the five
-calibrations run against today's suite (the parallel bond's disc calibration ran against the suite's earlier
-Brazilian test, so its points are left out; its best point is in the range sweeps) and every point of the
-interaction-range sweeps (interaction_range/routes/routes.csv, γ = 1, 1.1, 1.2 on each route's best point).
-x: UCS / direct tension, y: Brazilian / direct tension; the granite at (29, 1.35) with the bands' corners.
+Each point is one parameter set, its ratios taken of its seed means (seeds 1–5, the 827-body specimens): every
+feasible evaluation of the five calibrations run against today's suite (the parallel bond's disc calibration ran
+against the suite's earlier Brazilian test, so its points are left out; its best point is the range sweeps' γ = 1)
+and every point of the interaction-range sweeps with γ > 1 (interaction_range/routes/routes.csv, on each route's
+calibrated best point; their γ = 1 is that calibration's point). x: UCS / direct tension, y: Brazilian / direct
+tension; the granite at (29, 1.35) with the box its three strength bands allow.
     /usr/bin/python3 scenarios/ldb/measured/routes_plane.py > scenarios/ldb/measured/routes_plane.md
 """
 import os
@@ -23,20 +24,27 @@ CALIBRATIONS = [("discs", "jiang_bond", "calibrate_jiang_admissible_2"),
 points = []
 for body, law, folder in CALIBRATIONS:
     c = pd.read_csv(os.path.join(here, folder, "calibrate.csv"))
-    c = c[c["runs_ok"] == 1]
+    # Feasible points only: an infeasible one had a seed without a figure (its mean is over fewer seeds) or broke
+    # a constraint.
+    c = c[(c["runs_ok"] == 1) & (c["feasible"] == 1)]
     for _, r in c.iterrows():
-        points.append({"route": body, "law": law, "source": folder, "feasible": bool(r["feasible"]),
+        points.append({"route": body, "law": law, "source": folder, "counted": True,
                        "UCS": r["ucs_mean"] / 1e6, "DT": r["direct_tensile_strength_mean"] / 1e6,
                        "BR": r["brazilian_strength_mean"] / 1e6, "phi": r["friction_angle_mean"]})
 ranges = pd.read_csv(os.path.join(here, "interaction_range", "routes", "routes.csv"))
 ranges = ranges[ranges["exit_code"] == 0]
 for (body, law, g), s in ranges.groupby(["route", "law", "range"]):
-    points.append({"route": body, "law": law, "source": f"range {g:g}", "feasible": True, "UCS": s["UCS_MPa"].mean(),
+    # γ = 1 is the calibration's own best point, already above (the disc parallel bond's calibration is not): drawn
+    # as the start of its route's range line, not counted twice.
+    counted = g > 1 or (body == "discs" and law == "parallel_bond")
+    points.append({"route": body, "law": law, "source": f"range {g:g}", "counted": counted, "UCS": s["UCS_MPa"].mean(),
                    "DT": s["DT_MPa"].mean(), "BR": s["brazilian_MPa"].mean(), "phi": s["phi_deg"].mean()})
 p = pd.DataFrame(points)
 p["UCS/DT"] = p["UCS"] / p["DT"]
 p["BR/DT"] = p["BR"] / p["DT"]
 p["UCS/BR"] = p["UCS"] / p["BR"]
+drawn = p
+p = p[p["counted"]]
 
 # The granite's ratios with its bands at their extremes: UCS 200 ± 10 %, DT 6.9 ± 20 %, Brazilian 9.3 ± 15 %.
 lab = (200 / 6.9, 9.3 / 6.9)
@@ -45,7 +53,7 @@ box_y = (7.905 / 8.28, 10.695 / 5.52)
 fig, ax = plt.subplots(figsize=(7.5, 5))
 colours = {"discs": "tab:blue", "clumps": "tab:orange", "rigid_grains": "tab:green"}
 markers = {"jiang_bond": "o", "parallel_bond": "s"}
-for (body, law), s in p.groupby(["route", "law"]):
+for (body, law), s in drawn.groupby(["route", "law"]):
     cal = s[~s["source"].str.startswith("range")]
     rng = s[s["source"].str.startswith("range")]
     ax.scatter(cal["UCS/DT"], cal["BR/DT"], c=colours[body], marker=markers[law], alpha=0.45, s=22,
@@ -62,7 +70,7 @@ ax.plot(*lab, "k*", ms=14, label="Lac du Bonnet granite (bands' extremes dashed)
 ax.set_xscale("log")
 ax.set_xlabel("UCS / direct tensile strength")
 ax.set_ylabel("Brazilian / direct tensile strength")
-ax.set_title("Every calibrated point (filled) and the interaction range γ = 1, 1.1, 1.2 (open, joined)", fontsize=9)
+ax.set_title("Every feasible calibrated point (filled) and the interaction range γ > 1 on each best point (open, joined)", fontsize=9)
 ax.legend(fontsize=7, loc="upper left")
 ax.grid(alpha=0.3)
 fig.tight_layout()

@@ -1,12 +1,12 @@
 # The interaction range on one route of the route table (scenarios/ldb/README.md, "Every route by one rule"):
 # suite_rigid_grains.yaml with jiang_bond_rigid_grains at its calibrated best point (calibrate_jiang_rigid_grains, eval 13, values rounded to 4 figures),
-# the bond installers' interaction_range γ = 1 (off), 1.1 and 1.2, seeds 1–5. run_routes.sh runs all six.
+# the bond installers' interaction_range γ = 1 (off) to 1.4 (1.2 on clumps), seeds 1–5. run_routes.sh runs all six.
 sweep: range_rigid_grains_jiang_bond
 description: interaction range 1, 1.1, 1.2 on rigid grains jiang bond at its calibrated best point
 scenario: ../../../suite_rigid_grains.yaml
 set: [law=jiang_bond_rigid_grains, contact_law.tensile_strength=99.71 MPa, contact_law.unbonded_fraction=0.3173, contact_law.modulus=67.31 GPa, contact_law.stiffness_ratio=2.537]
 axes:
-  - {key: vars.interaction_range, values: ["1", "1.1", "1.2"]}
+  - {key: vars.interaction_range, values: ["1", "1.1", "1.2", "1.3", "1.4"]}
 seeds: ["1", "2", "3", "4", "5"]
 figures: [young_modulus, poisson_ratio, ucs, sigma_ci, sigma_cd, tensile_strength, direct_tensile_strength, friction_angle,
           cohesion, ucs_to_tensile_ratio]

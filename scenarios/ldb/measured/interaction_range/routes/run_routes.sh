@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Remakes routes.csv and routes.md: the interaction range γ = 1, 1.1, 1.2 on each route of the route table at its
-# calibrated best point (the six sweep files beside this script), seeds 1–5, 827-disc specimens; then the
+# Remakes routes.csv and routes.md: the interaction range γ (1, 1.1, 1.2; to 1.4 on discs and rigid grains) on each route of the route table at its
+# calibrated best point (the six sweep files beside this script), seeds 1–5, the 827-body specimens (1,654 discs as clumps); then the
 # bonds each installer made and how many bridge a gap (from the uniaxial runs' logs) and the table by summarise.py.
 #   scenarios/ldb/measured/interaction_range/routes/run_routes.sh [ROUTE...]   (ROCKDEM=build/rockdem, JOBS=2)
 set -euo pipefail

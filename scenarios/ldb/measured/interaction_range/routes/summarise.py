@@ -1,6 +1,7 @@
 """The interaction range on every route: routes.md from the six sweeps' folders (run_routes.sh).
 
-Per route and γ, mean ± sd over seeds 1–5: the bonds the uniaxial test's installer made and how many of them
+Per route and γ, mean ± sd over seeds 1–5 (a cell over fewer seeds gives their number: a Brazilian disc that failed
+off its centre has no tensile strength), ratios taken per seed and then averaged: the bonds the uniaxial test's installer made and how many of them
 bridge a gap wider than the contact tolerance (its log line), the suite's figures, and the ratios per seed.
 Also writes routes.csv (one row per run) beside this script.
     /usr/bin/python3 summarise.py RUNS_DIR > routes.md
@@ -30,7 +31,10 @@ for body, law in ROUTES:
                      "exit_code": r["exit_code"], "bonds": int(made.group(1)) if made else None,
                      "bridging": int(bridging.group(1)) if bridging else 0,
                      "E_GPa": r["young_modulus"] / 1e9, "nu": r["poisson_ratio"], "UCS_MPa": r["ucs"] / 1e6,
-                     "DT_MPa": r["direct_tensile_strength"] / 1e6, "brazilian_MPa": r["tensile_strength"] / 1e6,
+                     # A Brazilian disc that failed off its centre under a jaw gives no tensile strength: the suite
+                     # leaves its UCS/Brazilian out, and so does this table (as the calibrations do).
+                     "DT_MPa": r["direct_tensile_strength"] / 1e6,
+                     "brazilian_MPa": r["tensile_strength"] / 1e6 if pd.notna(r["ucs_to_tensile_ratio"]) else float("nan"),
                      "phi_deg": r["friction_angle"], "sigma_ci_to_UCS": r["sigma_ci"] / r["ucs"]})
 data = pd.DataFrame(rows)
 data["UCS_to_DT"] = data["UCS_MPa"] / data["DT_MPa"]
@@ -38,7 +42,9 @@ data["brazilian_to_DT"] = data["brazilian_MPa"] / data["DT_MPa"]
 data.to_csv(os.path.join(here, "routes.csv"), index=False, float_format="%.5g")
 
 def cell(series, digits):
-    return f"{series.mean():.{digits}f} ± {series.std():.{digits}f}"
+    n = series.notna().sum()
+    text = f"{series.mean():.{digits}f} ± {series.std():.{digits}f}"
+    return text if n == len(series) else f"{text} ({n})"
 
 print("| route | law | γ | runs | bonds (bridging) | E [GPa] | ν | UCS [MPa] | DT [MPa] | Brazilian [MPa] |"
       " UCS/DT | Brazilian/DT | φ [°] | σ_ci/UCS |")
