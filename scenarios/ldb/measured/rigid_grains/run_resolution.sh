@@ -2,19 +2,29 @@
 # Remakes resolution.csv: the rigid-grain model (2.5 mm grains, laws/jiang_bond_rigid_grains.yaml) in uniaxial
 # compression and direct tension at 827 and 3,308 discs (r_min 0.6 and 0.3 mm), seeds 1–3: the grain is a
 # physical size, so a finer packing puts more discs in each grain (smoother grains) at the same grain count.
-#   scenarios/ldb/measured/rigid_grains/run_resolution.sh          (ROCKDEM=build/rockdem)
+# With LAW=parallel_bond the same for laws/parallel_bond_rigid_grains.yaml at its calibration's best point
+# (calibrate_parallel_bond_rigid_grains, eval 14), into resolution_parallel_bond.csv.
+#   scenarios/ldb/measured/rigid_grains/run_resolution.sh          (ROCKDEM=build/rockdem, LAW=jiang_bond)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$here/../../../.."
 rockdem="${ROCKDEM:-$root/build/rockdem}"
+law_sets=(--set law=jiang_bond_rigid_grains)
 out="$root/runs/rigid_grain_resolution"
-mkdir -p "$out"
 csv="$here/resolution.csv"
+if [ "${LAW:-jiang_bond}" = parallel_bond ]; then
+  law_sets=(--set law=parallel_bond_rigid_grains --set "contact_law.tensile_strength=50 MPa"
+            --set "contact_law.shear_strength=170.2 MPa" --set "contact_law.modulus=42.39 GPa"
+            --set "contact_law.bond_modulus=31.19 GPa")
+  out="$root/runs/rigid_grain_resolution_parallel_bond"
+  csv="$here/resolution_parallel_bond.csv"
+fi
+mkdir -p "$out"
 echo "r_min_mm,discs,grains,clumps,seed,E_GPa,nu,UCS_MPa,sigma_ci_MPa,sigma_cd_MPa,DT_MPa,peak_strain" > "$csv"
 for r in 0.6 0.3; do
   rmax=$(echo "$r * 1.66" | bc -l | sed 's/0*$//')
   for seed in 1 2 3; do
-    sets=(--set law=jiang_bond_rigid_grains --set seed=$seed --set vars.grain_size=2.5mm --set phases.0.modifiers.0.rigid=true
+    sets=("${law_sets[@]}" --set seed=$seed --set vars.grain_size=2.5mm --set phases.0.modifiers.0.rigid=true
           --set "vars.r_min=${r}mm" --set "vars.r_max=${rmax}mm")
     u="$out/r${r}_${seed}_uniaxial" t="$out/r${r}_${seed}_tension"
     rm -rf "$u" "$t"
