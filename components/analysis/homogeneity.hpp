@@ -43,7 +43,6 @@ struct Fabric {
 };
 Fabric contact_fabric(const std::vector<Vec2>& normals);
 
-// The area of a disc inside a rectangle: disc_area_in_rectangle (framework/measure.hpp), one for both uses.
 
 struct RegionStats {
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();

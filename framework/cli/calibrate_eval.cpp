@@ -204,7 +204,7 @@ Evaluation evaluate(const Spec& s, const CalibrateOptions& opt, const std::strin
   write_json((edir / "params.json").string(), params);
 
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string cache = opt.specimen_cache.empty() ? shared_specimen_cache(dir) : opt.specimen_cache;
+  const std::string cache = shared_specimen_cache(dir, opt.specimen_cache);
   std::vector<ChildRun> runs;
   std::vector<size_t> which;  // seed index of each run
   for (size_t k = 0; k < s.seeds.size(); ++k) {

@@ -58,7 +58,7 @@ std::string run_compare(const std::string& path, const std::vector<std::string>&
   std::string stem = fs::path(path).stem().string();
   if (opt.out_dir.empty()) opt.out_dir = unused_folder("runs/compare-" + stem);
   // One specimen cache for all laws: the specimen is built once and every law loads the same file.
-  if (opt.specimen_cache.empty()) opt.specimen_cache = shared_specimen_cache(opt.out_dir);
+  opt.specimen_cache = shared_specimen_cache(opt.out_dir, opt.specimen_cache);
   // Every law's runs are built (validated) before any runs: a misspelt law must not cost the first law's time.
   // A single scenario is run as a suite of one test.
   std::vector<SuiteSpec> specs;

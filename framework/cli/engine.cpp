@@ -182,7 +182,9 @@ void run_slurm(const std::vector<ChildRun>& runs, const EngineOptions& e,
 
 }  // namespace
 
-std::string shared_specimen_cache(const std::string& out_dir) { return (fs::path(out_dir) / "specimens").string(); }
+std::string shared_specimen_cache(const std::string& out_dir, const std::string& given) {
+  return given.empty() ? (fs::path(out_dir) / "specimens").string() : given;
+}
 
 void run_batch(const std::vector<ChildRun>& runs, const EngineOptions& engine,
                const std::function<void(size_t, const ChildResult&)>& finished, const std::function<void(size_t)>& started) {

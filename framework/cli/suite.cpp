@@ -192,7 +192,7 @@ void collect(TestResult& r) {
 }
 
 std::string specimen_cache_of(const SuiteOptions& opt) {
-  return opt.specimen_cache.empty() ? shared_specimen_cache(opt.out_dir) : opt.specimen_cache;
+  return shared_specimen_cache(opt.out_dir, opt.specimen_cache);
 }
 
 // Several tests at once, each in its own `rockdem run` process: small specimens do not gain from threads.

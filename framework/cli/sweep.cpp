@@ -143,7 +143,7 @@ std::string run_sweep(const std::string& path, const SweepOptions& opt) {
     fs::remove_all(points[k].dir, ec);  // a failed or stale point starts afresh
     ChildRun c;
     c.args = {"run", s.scenario, "--out", points[k].dir, "--quiet", "--threads", std::to_string(opt.threads), "--specimen-cache",
-              opt.specimen_cache.empty() ? shared_specimen_cache(out) : opt.specimen_cache};
+              shared_specimen_cache(out, opt.specimen_cache)};
     for (const auto& set : points[k].sets) c.args.insert(c.args.end(), {"--set", set});
     c.log = points[k].dir + "/log.txt";
     runs.push_back(c);

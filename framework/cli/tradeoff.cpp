@@ -198,7 +198,7 @@ std::string run_tradeoff(const std::string& path, const TradeoffOptions& opt) {
         const std::string dir = out + "/runs/" + tag + std::to_string(v) + "-seed" + std::to_string(seed);
         ChildRun c;
         c.args = {"run", s.scenario, "--out", dir, "--quiet", "--threads", std::to_string(opt.threads)};
-        c.args.insert(c.args.end(), {"--specimen-cache", opt.specimen_cache.empty() ? shared_specimen_cache(out) : opt.specimen_cache});
+        c.args.insert(c.args.end(), {"--specimen-cache", shared_specimen_cache(out, opt.specimen_cache)});
         for (const auto& set : all_sets(s, variants[v], seed)) c.args.insert(c.args.end(), {"--set", set});
         c.log = dir + "/log.txt";
         runs.push_back(c);
