@@ -151,64 +151,79 @@ struct JiangBondLaw {
 
   static void make_bond(State& s, double overlap, double factor) { s = State{0, 0, 0, overlap, bonded, factor}; }
 
+  // The step. Most bonded contacts, most steps, are far inside every strength: that test and the residual
+  // contact are small enough for GCC to inline into the contact loop, kinematics and result in registers; the
+  // rest (a strength evaluated, a break and its released energy) is `bonded_step`, out of line, and takes the
+  // overlap rather than the kinematics, whose address would pin them to memory. Forcing the whole law inline
+  // made the loop slower, this split faster (bonded_10k, one thread, 2026-12-24: 0.0624 and 0.0394 against
+  // 0.0575 µs per particle-step). The same arithmetic as one function: the same bytes.
   static ContactForce force(const ContactKinematics& k, State& s, const Params& p) {
     const double b = p.width_factor * k.mean_radius();
     const double km = p.k.kn * b * b / 12;
-    double fs = s.fs - p.k.ks * k.vs * k.dt;
-    double m = s.m - km * k.omega_rel * k.dt;
-    ContactForce out;
+    const double fs = s.fs - p.k.ks * k.vs * k.dt;
+    const double m = s.m - km * k.omega_rel * k.dt;
     if (int(s.status) == bonded) {
       const double fn = p.k.kn * (k.overlap - s.delta0);
-      const double f = s.factor, bt = b * p.thickness * f;
+      const double bt = b * p.thickness * s.factor;
       const double rt = p.sigma_t * bt, rc = p.sigma_c * bt;
-      BreakMode mode = BreakMode::none;
-      if (fn <= -rt) {
-        mode = BreakMode::tension;
-      } else if (fn >= rc) {
-        mode = BreakMode::compression;
-      } else {
-        if (!p.elliptic && p.plastic_rolling && std::abs(fs) < p.envelope.shear_lower_bound(fn, rt, rc, p.tau * bt)) {
-          // Far enough inside the shear envelope that R_s need not be evaluated; R_r does not depend on it.
-          if (std::abs(m) >= rolling_strength(p, fn, rt, rc, 0, b)) mode = BreakMode::rolling;
-        } else if (const double rs = p.envelope.shear(fn, rt, rc, p.tau * bt), rr = rolling_strength(p, fn, rt, rc, rs, b);
-                   !p.elliptic) {
-          if (std::abs(fs) >= rs) mode = BreakMode::shear;
-          else if (std::abs(m) >= rr) mode = BreakMode::rolling;
-        } else {
-          const double a = rs > 0 ? (fs / rs) * (fs / rs) : 1e300, c = rr > 0 ? (m / rr) * (m / rr) : 1e300;
-          if (a + c >= 1) mode = a >= 1 ? BreakMode::shear : (c >= 1 ? BreakMode::rolling : BreakMode::combined);
-        }
-      }
-      if (mode == BreakMode::none) {
+      // Far enough inside the shear envelope that R_s need not be evaluated (shear_lower_bound is 0 outside
+      // −R_t < F_n < R_c, so this also excludes tension and compression); R_r does not depend on R_s.
+      if (!p.elliptic && p.plastic_rolling && std::abs(fs) < p.envelope.shear_lower_bound(fn, rt, rc, p.tau * bt) &&
+          std::abs(m) < rolling_strength(p, fn, rt, rc, 0, b)) {
         s.fn = fn;
         s.fs = fs;
         s.m = m;
         return {fn, fs, m};
       }
-      out.broke = mode;
-      out.break_fn = fn;
-      out.break_fs = fs;
-      out.break_moment = m;
-      s.status = broken;
+      return bonded_step(k.overlap, s, p, b, km, fn, fs, m, rt, rc, bt);
     }
-    // Residual (broken) or never-bonded contact: no tension, friction and rolling caps.
-    const double fn = p.k.kn * std::max(0.0, k.overlap - s.delta0);
-    const double cap_s = p.friction * fn, cap_m = p.rolling_residual * fn * b / 6;
-    fs = std::clamp(fs, -cap_s, cap_s);
-    m = std::clamp(m, -cap_m, cap_m);
-    s.fn = fn;
-    s.fs = fs;
-    s.m = m;
-    out.fn = fn;
-    out.fs = fs;
-    out.moment = m;
-    if (out.broke != BreakMode::none) {
-      auto energy = [&](double n, double t, double mm) { return 0.5 * n * n / p.k.kn + 0.5 * t * t / p.k.ks + 0.5 * mm * mm / km; };
-      out.released = energy(out.break_fn, out.break_fs, out.break_moment) - energy(fn, fs, m);
+    return residual(k.overlap, s, p, b, fs, m);
+  }
+
+  // A bonded contact not far inside its strengths: R_s and R_r evaluated, and a break when one is reached.
+  [[gnu::noinline]] static ContactForce bonded_step(double overlap, State& s, const Params& p, double b, double km,
+                                                    double fn, double fs, double m, double rt, double rc, double bt) {
+    BreakMode mode = BreakMode::none;
+    if (fn <= -rt) {
+      mode = BreakMode::tension;
+    } else if (fn >= rc) {
+      mode = BreakMode::compression;
+    } else {
+      const double rs = p.envelope.shear(fn, rt, rc, p.tau * bt), rr = rolling_strength(p, fn, rt, rc, rs, b);
+      if (!p.elliptic) {
+        if (std::abs(fs) >= rs) mode = BreakMode::shear;
+        else if (std::abs(m) >= rr) mode = BreakMode::rolling;
+      } else {
+        const double a = rs > 0 ? (fs / rs) * (fs / rs) : 1e300, c = rr > 0 ? (m / rr) * (m / rr) : 1e300;
+        if (a + c >= 1) mode = a >= 1 ? BreakMode::shear : (c >= 1 ? BreakMode::rolling : BreakMode::combined);
+      }
     }
+    if (mode == BreakMode::none) {
+      s.fn = fn;
+      s.fs = fs;
+      s.m = m;
+      return {fn, fs, m};
+    }
+    s.status = broken;
+    ContactForce out = residual(overlap, s, p, b, fs, m);
+    out.broke = mode;
+    out.break_fn = fn;
+    out.break_fs = fs;
+    out.break_moment = m;
+    auto energy = [&](double n, double t, double mm) { return 0.5 * n * n / p.k.kn + 0.5 * t * t / p.k.ks + 0.5 * mm * mm / km; };
+    out.released = energy(fn, fs, m) - energy(out.fn, out.fs, out.moment);
     return out;
   }
 
+  // Residual (broken) or never-bonded contact: no tension, friction and rolling caps.
+  static ContactForce residual(double overlap, State& s, const Params& p, double b, double fs, double m) {
+    const double fn = p.k.kn * std::max(0.0, overlap - s.delta0);
+    const double cap_s = p.friction * fn, cap_m = p.rolling_residual * fn * b / 6;
+    s.fn = fn;
+    s.fs = std::clamp(fs, -cap_s, cap_s);
+    s.m = std::clamp(m, -cap_m, cap_m);
+    return {s.fn, s.fs, s.m};
+  }
   // Strain energy (contact_laws/README.md): ½F_n²/kn + ½F_s²/ks + ½M²/k_m.
   static double strain_energy(const State& s, const ContactKinematics& k, const Params& p) {
     const double km = max_rotational_stiffness(p, k.mean_radius());
