@@ -155,8 +155,8 @@ struct JiangBondLaw {
   // contact are small enough for GCC to inline into the contact loop, kinematics and result in registers; the
   // rest (a strength evaluated, a break and its released energy) is `bonded_step`, out of line, and takes the
   // overlap rather than the kinematics, whose address would pin them to memory. Forcing the whole law inline
-  // made the loop slower, this split faster (bonded_10k, one thread, 2026-12-24: 0.0624 and 0.0394 against
-  // 0.0575 µs per particle-step). The same arithmetic as one function: the same bytes.
+  // made the loop slower (bonded_10k, one thread: 0.0624 against 0.0575 µs per particle-step), this split
+  // faster (0.0394 against 0.0578; scenarios/bench/README.md). The same arithmetic as one function: the same bytes.
   static ContactForce force(const ContactKinematics& k, State& s, const Params& p) {
     const double b = p.width_factor * k.mean_radius();
     const double km = p.k.kn * b * b / 12;
@@ -224,6 +224,7 @@ struct JiangBondLaw {
     s.m = std::clamp(m, -cap_m, cap_m);
     return {s.fn, s.fs, s.m};
   }
+
   // Strain energy (contact_laws/README.md): ½F_n²/kn + ½F_s²/ks + ½M²/k_m.
   static double strain_energy(const State& s, const ContactKinematics& k, const Params& p) {
     const double km = max_rotational_stiffness(p, k.mean_radius());
