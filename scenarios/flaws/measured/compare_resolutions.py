@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """What the flaw sweeps measure at each resolution, side by side (resolution.md).
 
-For each sweep.csv given as DISCS=PATH (or DISCS=PATH#ANGLE for a sweep whose flaw angle is set, not an axis): per law and flaw angle, the peak stress and the first-crack stress
+For each sweep.csv given as DISCS=PATH (DISCS=PATH#ANGLE for a sweep whose flaw angle is set, not an axis;
+a trailing @LAW keeps that law's runs only, for a point another sweep also ran, or names the law of a sweep that
+sets it rather than sweeping it): per law and flaw angle, the peak stress and the first-crack stress
 (mean ± sd over the seeds), in how many seeds the first crack (the first macro-crack that did not start far from
 the flaws) started at a tip (wing, anti-wing, coplanar or oblique secondary), the macro-crack count, and for the
 double flaw the coalescence share and categories.
-  /usr/bin/python3 scenarios/flaws/measured/compare_resolutions.py OUT.md 827=a/sweep.csv "13230=b/sweep.csv#45 deg" ...
+  /usr/bin/python3 scenarios/flaws/measured/compare_resolutions.py OUT.md 827=a/sweep.csv "13230=b/sweep.csv#45 deg@parallel_bond" ...
 """
 import sys
 
@@ -27,8 +29,17 @@ def main(out, specs):
     frames = []
     for spec in specs:
         discs, path = spec.split("=", 1)
+        path, _, only = path.partition("@")
         path, _, angle = path.partition("#")
         d = pd.read_csv(path)
+        if "law" not in d.columns:  # a sweep of one law sets it: @LAW names it
+            if not only:
+                sys.exit(f"{path}: no law column (a sweep of one law): name it with @LAW")
+            d["law"] = only
+        if only:
+            if only not in set(d["law"]):
+                sys.exit(f"{path}: no runs of law {only}")
+            d = d[d["law"] == only]
         if "vars.angle" not in d.columns:
             d["vars.angle"] = angle
         d["discs"] = int(discs)

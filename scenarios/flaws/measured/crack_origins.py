@@ -8,6 +8,7 @@ the micro-cracks each group holds, and each group's mean start stress over the r
 import sys
 
 import pandas as pd
+import yaml
 
 
 def main(folder, out):
@@ -15,7 +16,9 @@ def main(folder, out):
     rows = []
     for _, run in sweep[sweep["exit_code"] == 0].iterrows():
         cracks = pd.read_csv(f"{folder}/points/{run['point']}/cracks.csv")
-        row = {"point": run["point"], "law": run["law"], "angle": run.get("vars.angle", ""), "peak_Pa": run["peak_stress"]}
+        # A sweep with one law sets it rather than sweeping it: then the run's resolved scenario names it.
+        law = run["law"] if "law" in sweep.columns else yaml.safe_load(open(f"{folder}/points/{run['point']}/config.resolved.yaml"))["law"]
+        row = {"point": run["point"], "law": law, "angle": run.get("vars.angle", ""), "peak_Pa": run["peak_stress"]}
         for origin in ("tip", "face", "far-field"):
             g = cracks[cracks["origin"] == origin]
             row[f"{origin}_cracks"] = len(g)
