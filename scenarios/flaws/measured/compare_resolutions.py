@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""What the flaw sweeps measure at each resolution, side by side (resolution.md).
+"""What the flaw sweeps measure at each resolution, side by side (resolution_single.md, resolution_double.md).
 
 For each sweep.csv given as DISCS=PATH (DISCS=PATH#ANGLE for a sweep whose flaw angle is set, not an axis;
 a trailing @LAW keeps that law's runs only, for a point another sweep also ran, or names the law of a sweep that
-sets it rather than sweeping it): per law and flaw angle, the peak stress and the first-crack stress
+sets it rather than sweeping it, taken on trust as such a sweep.csv does not name it): per law and flaw angle, the peak stress and the first-crack stress
 (mean ± sd over the seeds), in how many seeds the first crack (the first macro-crack that did not start far from
 the flaws) started at a tip (wing, anti-wing, coplanar or oblique secondary), the macro-crack count, and for the
 double flaw the coalescence share and categories.
@@ -29,10 +29,12 @@ def main(out, specs):
     frames = []
     for spec in specs:
         discs, path = spec.split("=", 1)
-        path, _, only = path.partition("@")
+        path, _, only = path.rpartition("@") if "@" in path else (path, "", "")
         path, _, angle = path.partition("#")
+        if "@" in angle or "#" in only:
+            sys.exit(f"{spec}: the form is DISCS=PATH[#ANGLE][@LAW]")
         d = pd.read_csv(path)
-        if "law" not in d.columns:  # a sweep of one law sets it: @LAW names it
+        if "law" not in d.columns:  # a sweep of one law sets it: @LAW names it (trusted: its sweep.csv does not say)
             if not only:
                 sys.exit(f"{path}: no law column (a sweep of one law): name it with @LAW")
             d["law"] = only

@@ -11,13 +11,21 @@ import pandas as pd
 import yaml
 
 
+def law_of(point):
+    try:
+        with open(f"{point}/config.resolved.yaml") as f:
+            return yaml.safe_load(f)["law"]
+    except (OSError, KeyError, TypeError, yaml.YAMLError) as e:
+        sys.exit(f"{point}: no law column in sweep.csv and no law in config.resolved.yaml ({e})")
+
+
 def main(folder, out):
     sweep = pd.read_csv(f"{folder}/sweep.csv")
     rows = []
     for _, run in sweep[sweep["exit_code"] == 0].iterrows():
         cracks = pd.read_csv(f"{folder}/points/{run['point']}/cracks.csv")
         # A sweep with one law sets it rather than sweeping it: then the run's resolved scenario names it.
-        law = run["law"] if "law" in sweep.columns else yaml.safe_load(open(f"{folder}/points/{run['point']}/config.resolved.yaml"))["law"]
+        law = run["law"] if "law" in sweep.columns else law_of(f"{folder}/points/{run['point']}")
         row = {"point": run["point"], "law": law, "angle": run.get("vars.angle", ""), "peak_Pa": run["peak_stress"]}
         for origin in ("tip", "face", "far-field"):
             g = cracks[cracks["origin"] == origin]
