@@ -88,6 +88,11 @@ void ContactChunks::assign_owners(const PairList& pairs, size_t particles) {
       owner_[pairs.first[c]] = uint8_t(t);
       owner_[pairs.second[c]] = uint8_t(t);
     }
+  particle_bounds_.assign(size_t(threads_) + 1, particles);
+  particle_bounds_.front() = 0;
+  for (size_t t = 1; t < size_t(threads_); ++t)
+    particle_bounds_[t] = std::max(particle_bounds_[t - 1], start_[t] < pairs.size() ? size_t(pairs.first[start_[t]]) : particles);
+  ++owners_version_;
   owned_.assign(size_t(threads_), {});
   untouched_.clear();
   for (uint32_t i = 0; i < uint32_t(particles); ++i) (owner_[i] == 255 ? untouched_ : owned_[owner_[i]]).push_back(i);

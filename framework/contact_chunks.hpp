@@ -1,10 +1,12 @@
 #pragma once
 // The split of the particle–particle contacts between threads, for the threaded pass of the contact loop
-// (ContactForces<Law>::particle_forces_parallel). The contacts are cut into one contiguous chunk per thread. A
+// (ContactForces<Law>::forces_parallel). The contacts are cut into one contiguous chunk per thread. A
 // particle is written directly only by the lowest chunk that touches it (its owner); a higher chunk leaves its
 // share for that particle in a slot, and the slots are added afterwards in contact order. Every particle thus
 // receives its contributions in ascending contact order, as in the serial pass: the sums are bit-identical
-// whatever the thread count and wherever the chunks are cut.
+// whatever the thread count and wherever the chunks are cut. The owners also split the wall contacts (each
+// thread those of its particles, after the slots are added) and the integration (contiguous ranges cut where
+// the chunks begin), so that a thread mostly reads and writes what its own core's cache holds.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -43,6 +45,13 @@ class ContactChunks {
   const std::vector<uint32_t>& untouched() const { return untouched_; }
   std::vector<Slot>& slots(int t) { return slots_[size_t(t)]; }
   std::vector<BondEvent>& events(int t) { return events_[size_t(t)]; }
+  // The particles each thread integrates after the pass: contiguous ranges [bounds[t], bounds[t + 1]) cut
+  // where chunk t's first particle begins (the pairs are sorted by their first particle), so that a thread
+  // integrates the particles whose forces it wrote, not those of the other core's cache (on the granular bench
+  // the thread integrating the upper half of an even split took 1.35 × the other, 2026-12-24).
+  const std::vector<size_t>& particle_bounds() const { return particle_bounds_; }
+  // Changes whenever the owners do (what a list kept per owner must follow).
+  uint64_t owners_version() const { return owners_version_; }
   // Each thread adds the time its chunk took, from inside the pass (one slot per thread: no race).
   void add_seconds(int t, double s) { seconds_[size_t(t)] += s; }
 
@@ -60,6 +69,8 @@ class ContactChunks {
   int passes_ = 0;                 // passes since the bounds were last set
   std::vector<size_t> start_;      // chunk t is [start_[t], start_[t + 1])
   std::vector<uint8_t> owner_;     // per particle: the lowest chunk that touches it
+  std::vector<size_t> particle_bounds_;
+  uint64_t owners_version_ = 0;
   std::vector<std::vector<uint32_t>> owned_;
   std::vector<uint32_t> untouched_;
   std::vector<double> seconds_;    // per chunk: time taken since the bounds were last set

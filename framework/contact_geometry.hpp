@@ -56,9 +56,8 @@ ROCKDEM_HOT_INLINE void particle_pair_motion(const Particles& p, uint32_t i, uin
 }
 
 // Kinematics of the pair (i, j): returns false when the discs do not touch (n and the overlap are set either way,
-// the motion only for touching pairs). The threaded contact pass and the analysis passes use it. It repeats the
-// separation and the normal rather than calling the pieces above: built from them, the threaded pass ran 4 %
-// slower on the granular bench at two threads (5.66 against 5.43 ns per contact-step, 2026-12-18).
+// the motion only for touching pairs), for the passes outside the step (sums, probes); both contact passes use
+// the pieces above.
 inline bool particle_pair_kinematics(const Particles& p, uint32_t i, uint32_t j, double dt, Vec2& n, ContactKinematics& k) {
   Vec2 d = p.pos[j] - p.pos[i];
   double dist2 = d.squaredNorm();

@@ -73,15 +73,22 @@ class ContactForces final : public ContactModel, public ContactProbe {
   void compute(Scene& scene, int threads) override {
     pair_steps_ += pairs_.size();
     if (!pair_rules_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene);
-    if (threads > 1 && threads < 255 && pairs_.size() > 1024)
-      particle_forces_parallel(scene.particles, scene.dt, threads);
-    else
+    if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
+    threaded_ = threads > 1 && threads < 255 && pairs_.size() > 1024;
+    if (threaded_) {
+      forces_parallel(scene, threads);
+    } else {
       particle_forces_serial(scene.particles, scene.dt);
-    wall_forces(scene);
+      wall_forces(scene);
+    }
+  }
+
+  const std::vector<size_t>* particle_ranges(int threads) const override {
+    return threaded_ && size_t(threads) + 1 == chunks_.particle_bounds().size() ? &chunks_.particle_bounds() : nullptr;
   }
 
   // One pass: each contact's force is added to both particles as soon as it is computed.
-  void particle_forces_serial(Particles& p, double dt) {
+  [[gnu::noinline, gnu::aligned(64)]] void particle_forces_serial(Particles& p, double dt) {
     const uint32_t* fi = pairs_.first.data();
     const uint32_t* fj = pairs_.second.data();
     State* st = state_.data();
@@ -106,11 +113,10 @@ class ContactForces final : public ContactModel, public ContactProbe {
   }
 
   // One contact: false when the pair does not interact; otherwise the force on j and the torques on i and j. A
-  // bond break is appended to `events`. The two passes reach the same arithmetic by two code layouts, each the
-  // faster for its loop on the granular bench (scenarios/bench/compare_builds.sh, 2026-12-18): the serial pass
-  // with the pair's geometry forced inline and no square root for a pair that neither touches nor acts apart
-  // (0.041 → 0.028 µs per particle-step at one thread); the threaded pass, whose loop also tests owners and fills
-  // slots inside OpenMP's outlined body, with the plain kinematics (the serial layout: 7.0 ns per contact-step at 2 threads, this 5.4).
+  // bond break is appended to `events`. The pair's geometry is forced inline and a pair that neither touches nor
+  // acts apart costs no square root (granular bench, one thread: 0.041 → 0.028 µs per particle-step,
+  // scenarios/bench/compare_builds.sh, 2026-12-18). Inside OpenMP's outlined body this layout was the slower one
+  // (7.0 against 5.4 ns per contact-step at two threads), hence the threaded pass's chunk in a function of its own.
   static bool evaluate(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, double dt,
                        std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
     const detail::PairSeparation sep = detail::particle_pair_separation(p, i, j);
@@ -121,20 +127,6 @@ class ContactForces final : public ContactModel, public ContactProbe {
     Vec2 n;
     ContactKinematics k;
     detail::particle_pair_motion(p, i, j, dt, sep, n, k);
-    respond(p, i, j, st, pp, n, k, events, fj_vec, ti, tj);
-    return true;
-  }
-  static bool evaluate_threaded(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, double dt,
-                                std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
-    Vec2 n;
-    ContactKinematics k;
-    if (!detail::particle_pair_kinematics(p, i, j, dt, n, k)) {
-      if (!Law::acts_apart(st)) {
-        Law::separate(st);
-        return false;
-      }
-      detail::particle_pair_motion(p, i, j, dt, n, k);
-    }
     respond(p, i, j, st, pp, n, k, events, fj_vec, ti, tj);
     return true;
   }
@@ -149,9 +141,41 @@ class ContactForces final : public ContactModel, public ContactProbe {
   }
 
   // One contiguous chunk of contacts per thread, each run like the serial pass; how the chunks are cut and why
-  // the result does not depend on it: framework/contact_chunks.hpp.
-  void particle_forces_parallel(Particles& p, double dt, int threads) {
+  // the result does not depend on it: framework/contact_chunks.hpp. Then each thread adds the wall contacts of
+  // the particles it owns, after the slots, so that every particle still sums its particle contacts in contact
+  // order and then its wall contacts in wall-pair order, as the serial pass does; the walls' own sums are
+  // added afterwards in wall-pair order. Done by one thread, the wall contacts wrote to particles of the other
+  // thread's cache at every step.
+  void forces_parallel(Scene& scene, int threads) {
+    Particles& p = scene.particles;
+    const double dt = scene.dt;
     chunks_.prepare(pairs_, p.size(), threads);
+    if (wall_lists_version_ != chunks_.owners_version() || wall_listed_ != wall_pairs_.size()) list_walls_by_owner(threads);
+#pragma omp parallel num_threads(threads)
+    {
+#pragma omp for schedule(static, 1)
+      for (int t = 0; t < threads; ++t) run_chunk(p, dt, t);
+      // The slots are the higher chunks' shares for particles the first chunk owns (its thread's cache). Both
+      // steps out of line: inlined, they cost the contact loop its registers (bonded bench, 2 threads: +22 %).
+#pragma omp master
+      add_slots(p, threads);
+#pragma omp barrier
+#pragma omp for schedule(static, 1)
+      for (int t = 0; t < threads; ++t) add_walls_of(scene, t);
+    }
+    for (auto& w : scene.walls) w.force.setZero(), w.normal_stiffness = 0, w.contacts = 0;
+    for (size_t c = 0; c < wall_pairs_.size(); ++c) {
+      const WallShare& out = wall_shares_[c];
+      if (!out.acts) continue;
+      Wall& w = scene.walls[wall_pairs_.first[c]];
+      w.force += out.on_wall;
+      w.normal_stiffness += out.normal_stiffness;
+      ++w.contacts;
+    }
+  }
+
+  // Chunk t of the threaded pass, out of OpenMP's outlined body so that it compiles as the serial loop does.
+  [[gnu::noinline, gnu::aligned(64)]] void run_chunk(Particles& p, double dt, int t) {
     const uint32_t* fi = pairs_.first.data();
     const uint32_t* fj = pairs_.second.data();
     State* st = state_.data();
@@ -160,38 +184,35 @@ class ContactForces final : public ContactModel, public ContactProbe {
     const uint8_t* owner = chunks_.owners();
     const typename Law::Params base = pp_;
     const bool grouped = !pair_rules_.empty();
-#pragma omp parallel num_threads(threads)
-    {
-#pragma omp for schedule(static, 1)
-      for (int t = 0; t < threads; ++t) {
-        const auto started = std::chrono::steady_clock::now();
-        for (const uint32_t k : chunks_.owned(t)) force[k].setZero(), torque[k] = 0;
-        if (t == 0)
-          for (const uint32_t k : chunks_.untouched()) force[k].setZero(), torque[k] = 0;
-        std::vector<ContactChunks::Slot>& slots = chunks_.slots(t);
-        std::vector<BondEvent>& chunk_events = chunks_.events(t);
-        slots.clear();
-        for (size_t c = chunks_.begin(t); c < chunks_.end(t); ++c) {
-          const uint32_t i = fi[c], j = fj[c];
-          Vec2 fj_vec;
-          double ti, tj;
-          if (!evaluate_threaded(p, i, j, st[c], grouped ? params_of(c) : base, dt, chunk_events, fj_vec, ti, tj)) continue;
-          if (owner[j] == t) {
-            force[j] += fj_vec;
-            torque[j] += tj;
-          } else {
-            slots.push_back({j, fj_vec, tj});
-          }
-          if (owner[i] == t) {
-            force[i] -= fj_vec;
-            torque[i] += ti;
-          } else {
-            slots.push_back({i, -fj_vec, ti});
-          }
-        }
-        chunks_.add_seconds(t, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    const auto started = std::chrono::steady_clock::now();
+    for (const uint32_t k : chunks_.owned(t)) force[k].setZero(), torque[k] = 0;
+    if (t == 0)
+      for (const uint32_t k : chunks_.untouched()) force[k].setZero(), torque[k] = 0;
+    std::vector<ContactChunks::Slot>& slots = chunks_.slots(t);
+    std::vector<BondEvent>& chunk_events = chunks_.events(t);
+    slots.clear();
+    for (size_t c = chunks_.begin(t); c < chunks_.end(t); ++c) {
+      const uint32_t i = fi[c], j = fj[c];
+      Vec2 fj_vec;
+      double ti, tj;
+      if (!evaluate(p, i, j, st[c], grouped ? params_of(c) : base, dt, chunk_events, fj_vec, ti, tj)) continue;
+      if (owner[j] == t) {
+        force[j] += fj_vec;
+        torque[j] += tj;
+      } else {
+        slots.push_back({j, fj_vec, tj});
+      }
+      if (owner[i] == t) {
+        force[i] -= fj_vec;
+        torque[i] += ti;
+      } else {
+        slots.push_back({i, -fj_vec, ti});
       }
     }
+    chunks_.add_seconds(t, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  }
+
+  [[gnu::noinline]] void add_slots(Particles& p, int threads) {
     for (int t = 0; t < threads; ++t) {
       std::vector<BondEvent>& ce = chunks_.events(t);
       events_.insert(events_.end(), ce.begin(), ce.end());
@@ -199,9 +220,36 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
     for (int t = 1; t < threads; ++t)
       for (const ContactChunks::Slot& sl : chunks_.slots(t)) {
-        force[sl.particle] += sl.force;
-        torque[sl.particle] += sl.torque;
+        p.force[sl.particle] += sl.force;
+        p.torque[sl.particle] += sl.torque;
       }
+  }
+  [[gnu::noinline]] void add_walls_of(Scene& scene, int t) {
+    Vec2* force = scene.particles.force.data();
+    double* torque = scene.particles.torque.data();
+    for (const uint32_t c : walls_of_owner_[size_t(t)]) {
+      WallShare& out = wall_shares_[c];
+      double ti;
+      out.acts = wall_pair_force(scene, c, out.on_wall, out.normal_stiffness, ti);
+      if (!out.acts) continue;
+      const uint32_t i = wall_pairs_.second[c];
+      force[i] -= out.on_wall;
+      torque[i] += ti;
+    }
+  }
+
+  // A wall pair goes to the thread that owns its particle (the first one if no particle contact touches it:
+  // that thread zeroes the untouched particles' forces).
+  void list_walls_by_owner(int threads) {
+    walls_of_owner_.assign(size_t(threads), {});
+    const uint8_t* owner = chunks_.owners();
+    for (uint32_t c = 0; c < uint32_t(wall_pairs_.size()); ++c) {
+      const uint8_t o = owner[wall_pairs_.second[c]];
+      walls_of_owner_[o == 255 ? 0 : o].push_back(c);
+    }
+    wall_shares_.resize(wall_pairs_.size());
+    wall_lists_version_ = chunks_.owners_version();
+    wall_listed_ = wall_pairs_.size();
   }
 
   // Parameters of particle–particle contact c: the law's, or a rule's (last wins): a group's when both
@@ -243,133 +291,63 @@ class ContactForces final : public ContactModel, public ContactProbe {
   const typename Law::Params& wall_params(size_t w) const { return w < pw_of_wall_.size() ? pw_of_wall_[w] : pw_; }
 
   void wall_forces(Scene& scene) {
-    if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
     Particles& p = scene.particles;
-    const double dt = scene.dt;
     Vec2* force = p.force.data();
     double* torque = p.torque.data();
-    for (auto& w : scene.walls) {
-      w.force.setZero();
-      w.normal_stiffness = 0;
-      w.contacts = 0;
-    }
+    for (auto& w : scene.walls) w.force.setZero(), w.normal_stiffness = 0, w.contacts = 0;
     const size_t nw = wall_pairs_.size();
     for (size_t c = 0; c < nw; ++c) {
+      Vec2 on_wall;
+      double kn, ti;
+      if (!wall_pair_force(scene, c, on_wall, kn, ti)) continue;
       Wall& w = scene.walls[wall_pairs_.first[c]];
-      const uint32_t i = wall_pairs_.second[c];
-      Vec2 n;
-      ContactKinematics k;
-      if (!detail::wall_pair_kinematics(p, w, i, dt, n, k)) {
-        if (!Law::acts_apart(wall_state_[c])) {
-          Law::separate(wall_state_[c]);
-          continue;
-        }
-      }
-      const typename Law::Params& pw = pw_of_wall_[wall_pairs_.first[c]];
-      const ContactForce f = Law::force(k, wall_state_[c], pw);
-      const Vec2 on_wall = f.fn * n + f.fs * perp(n);
       w.force += on_wall;
-      w.normal_stiffness += Law::normal_stiffness(pw, k);
+      w.normal_stiffness += kn;
       ++w.contacts;
+      const uint32_t i = wall_pairs_.second[c];
       force[i] -= on_wall;
-      torque[i] += -k.ri * f.fs - f.moment;
+      torque[i] += ti;
     }
+  }
+
+  // Wall pair c: false when it does not interact; otherwise the force on the wall, the contact's normal
+  // stiffness and the torque on the particle. Writes only the pair's own state.
+  [[gnu::noinline]] bool wall_pair_force(const Scene& scene, size_t c, Vec2& on_wall, double& kn, double& ti) {
+    const Wall& w = scene.walls[wall_pairs_.first[c]];
+    const uint32_t i = wall_pairs_.second[c];
+    Vec2 n;
+    ContactKinematics k;
+    if (!detail::wall_pair_kinematics(scene.particles, w, i, scene.dt, n, k)) {
+      if (!Law::acts_apart(wall_state_[c])) {
+        Law::separate(wall_state_[c]);
+        return false;
+      }
+    }
+    const typename Law::Params& pw = pw_of_wall_[wall_pairs_.first[c]];
+    const ContactForce f = Law::force(k, wall_state_[c], pw);
+    on_wall = f.fn * n + f.fs * perp(n);
+    kn = Law::normal_stiffness(pw, k);
+    ti = -k.ri * f.fs - f.moment;
+    return true;
   }
 
   ContactSums sums(const Scene& scene, std::vector<double>* disc_sums = nullptr) const override {
     if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
     if (!pair_rules_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene);
-    const Particles& p = scene.particles;
-    ContactSums out;
-    const bool clumped = !scene.clumps.empty();
-    if (disc_sums) disc_sums->assign(4 * p.size(), 0.0);
-    auto add = [&](uint32_t i, const Vec2& branch, const Vec2& f) {  // i's branch to the contact, the force on i
-      const double m[4] = {branch.x() * f.x(), branch.x() * f.y(), branch.y() * f.x(), branch.y() * f.y()};
-      for (int k = 0; k < 4; ++k) out.stress[k / 2][k % 2] -= m[k];
-      for (int k = 0; disc_sums && k < 4; ++k) (*disc_sums)[4 * size_t(i) + k] -= m[k];
-    };
-    for (size_t c = 0; c < pairs_.size(); ++c) {
-      const uint32_t i = pairs_.first[c], j = pairs_.second[c];
-      Vec2 n;
-      ContactKinematics k{};
-      bool touching = detail::particle_pair_kinematics(p, i, j, scene.dt, n, k);
-      if (!touching && !Law::acts_apart(state_[c])) continue;
-      const State& s = state_[c];
-      Vec2 fj = force_vector(s, n);
-      ++out.particle_contacts;
-      out.max_overlap_ratio = std::max(out.max_overlap_ratio, k.overlap / std::min(p.radius[i], p.radius[j]));
-      out.sum_force += fj.norm();
-      if (clumped) {  // the branch from the body's centre: a member alone is not in equilibrium, its clump is
-        const Vec2 point = p.pos[i] + p.radius[i] * n;
-        add(i, point - body_centre(p, scene.clumps, i), -fj);
-        add(j, point - body_centre(p, scene.clumps, j), fj);
-      } else {
-        add(i, p.radius[i] * n, -fj);
-        add(j, -p.radius[j] * n, fj);
-      }
-      k.ri = p.radius[i];
-      k.rj = p.radius[j];
-      out.strain_energy += Law::strain_energy(s, k, params_of(c));
-    }
-    for (size_t c = 0; c < wall_pairs_.size(); ++c) {
-      const Wall& w = scene.walls[wall_pairs_.first[c]];
-      const uint32_t i = wall_pairs_.second[c];
-      Vec2 n;
-      ContactKinematics k{};
-      bool touching = detail::wall_pair_kinematics(p, w, i, scene.dt, n, k);
-      if (!touching && !Law::acts_apart(wall_state_[c])) continue;
-      const State& s = wall_state_[c];
-      Vec2 on_wall = force_vector(s, n);
-      ++out.wall_contacts;
-      out.max_overlap_ratio = std::max(out.max_overlap_ratio, k.overlap / p.radius[i]);
-      out.sum_force += on_wall.norm();
-      add(i, clumped ? Vec2(p.pos[i] + p.radius[i] * n - body_centre(p, scene.clumps, i)) : Vec2(p.radius[i] * n), -on_wall);
-      k.ri = p.radius[i];
-      out.strain_energy += Law::strain_energy(s, k, wall_params(wall_pairs_.first[c]));
-    }
-    return out;
+    return contact_sums<Law>(scene, pairs_, state_, wall_pairs_, wall_state_, params_fn(), wall_params_fn(), disc_sums);
   }
 
   double critical_timestep(const Scene& scene) const override {
     if (pw_of_wall_.size() != scene.walls.size()) resolve_wall_params(scene.walls);
     if (!pair_rules_.empty() && pair_sets_version_ != scene.groups_version) assign_pair_sets(scene);
-    const Particles& p = scene.particles;
-    const size_t n = p.size();
-    std::vector<double> kt(n, 0.0), kr(n, 0.0);
-    for (size_t c = 0; c < pairs_.size(); ++c) {
-      const uint32_t i = pairs_.first[c], j = pairs_.second[c];
-      const typename Law::Params& pc = params_of(c);
-      double kn = Law::max_normal_stiffness(pc, p.radius[i], p.radius[j]);
-      double ks = Law::max_shear_stiffness(pc, p.radius[i], p.radius[j]);
-      kt[i] += std::max(kn, ks);
-      kt[j] += std::max(kn, ks);
-      const double krot = Law::max_rotational_stiffness(pc, 2 * p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]));
-      kr[i] += ks * p.radius[i] * p.radius[i] + krot;
-      kr[j] += ks * p.radius[j] * p.radius[j] + krot;
-    }
-    for (size_t c = 0; c < wall_pairs_.size(); ++c) {
-      const uint32_t i = wall_pairs_.second[c];
-      const typename Law::Params& pw = wall_params(wall_pairs_.first[c]);
-      double kn = Law::max_normal_stiffness(pw, p.radius[i], 0);
-      double ks = Law::max_shear_stiffness(pw, p.radius[i], 0);
-      kt[i] += std::max(kn, ks);
-      kr[i] += ks * p.radius[i] * p.radius[i] + Law::max_rotational_stiffness(pw, p.radius[i]);
-    }
-    if (!scene.clumps.empty()) return clump_timestep(scene);
-    double best = 1e300;
-    bool rotation = needs_rotation();
-    for (size_t i = 0; i < n; ++i) {
-      // A particle with no neighbour yet will meet at least one: count one contact.
-      double k = std::max(kt[i], Law::max_normal_stiffness(pp_, p.radius[i], p.radius[i]));
-      best = std::min(best, std::sqrt(p.mass[i] / k));
-      if (rotation && kr[i] > 0) best = std::min(best, std::sqrt(p.inertia[i] / kr[i]));
-    }
-    return best;
+    if (!scene.clumps.empty()) return clump_critical_timestep<Law>(scene, pairs_, wall_pairs_, pp_, needs_rotation(), params_fn(), wall_params_fn());
+    return disc_critical_timestep<Law>(scene, pairs_, wall_pairs_, pp_, needs_rotation(), params_fn(), wall_params_fn());
   }
-
-  double clump_timestep(const Scene& scene) const {
-    return clump_critical_timestep<Law>(scene, pairs_, wall_pairs_, pp_, needs_rotation(), [&](size_t c) -> const typename Law::Params& { return params_of(c); },
-                                        [&](size_t w) -> const typename Law::Params& { return wall_params(w); });
+  auto params_fn() const {
+    return [this](size_t c) -> const typename Law::Params& { return params_of(c); };
+  }
+  auto wall_params_fn() const {
+    return [this](size_t w) -> const typename Law::Params& { return wall_params(w); };
   }
 
   bool has_bonds() const override { return Law::has_bonds; }
@@ -460,8 +438,6 @@ class ContactForces final : public ContactModel, public ContactProbe {
   }
 
  private:
-  static Vec2 force_vector(const State& s, const Vec2& n) { return s.fn * n + s.fs * perp(n); }
-
   static BondEvent event(const Particles& p, uint32_t i, uint32_t j, const Vec2& n, const ContactKinematics& k,
                          const ContactForce& f) {
     BondEvent e;
@@ -492,6 +468,16 @@ class ContactForces final : public ContactModel, public ContactProbe {
   PairList pairs_, wall_pairs_;
   std::vector<State> state_, wall_state_;
   ContactChunks chunks_;  // the threaded pass's split of the contacts
+  bool threaded_ = false;  // whether the last pass was the threaded one (its particle ranges are current)
+  struct WallShare {
+    Vec2 on_wall;
+    double normal_stiffness;
+    bool acts;
+  };
+  std::vector<std::vector<uint32_t>> walls_of_owner_;  // per thread: its wall pairs, in pair order
+  std::vector<WallShare> wall_shares_;                 // per wall pair: what its wall sums, in pair order
+  uint64_t wall_lists_version_ = ~uint64_t(0);
+  size_t wall_listed_ = ~size_t(0);
 };
 
 }  // namespace rockdem

@@ -119,6 +119,9 @@ class ContactModel {
   // Sets every particle's force and torque to the sum over its contacts, and every wall's force. threads > 1
   // splits the particle–particle contacts; the result is bit-identical whatever the count.
   virtual void compute(Scene& scene, int threads) = 0;
+  // After a threaded compute with `threads` threads: the particle ranges [r[t], r[t + 1]) whose forces thread t
+  // wrote, for the integration to split the same way; nullptr after a serial one.
+  virtual const std::vector<size_t>* particle_ranges(int threads) const = 0;
   // `disc_sums`, when given, also receives each disc's share of `stress`: four values per disc (xx, xy, yx,
   // yy), the sum over that disc's own contacts, walls included (the per-disc stress of the xdmf recorder).
   virtual ContactSums sums(const Scene& scene, std::vector<double>* disc_sums = nullptr) const = 0;

@@ -1,11 +1,15 @@
 #pragma once
-// Two pieces of the contact loop (contact_loop.hpp) that do not need its class: the merge that carries
-// contact state across neighbour-list rebuilds, and the critical time step of a scene with rigid clumps.
+// The pieces of the contact loop (contact_loop.hpp) that do not need its class: the merge that carries contact
+// state across neighbour-list rebuilds, the critical time step (of free discs, and of a scene with rigid
+// clumps), and the sums over contacts that measurements read. `params_of(c)` and `wall_params(w)` give each
+// contact's parameters.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "framework/contact_geometry.hpp"
+#include "framework/contact_model.hpp"
 #include "framework/neighbor.hpp"
 #include "framework/scene.hpp"
 
@@ -50,10 +54,46 @@ void merge_pairs(PairList& pairs, std::vector<typename Law::State>& state, const
   state = std::move(out_state);
 }
 
+// Without clumps: each disc's translational stiffness is the sum over its contacts of the larger of kn and ks,
+// its rotational one Σ ks·r² + k_rot (counted only when the law needs the rotation).
+template <class Law, class ParamsOf, class WallParamsOf>
+double disc_critical_timestep(const Scene& scene, const PairList& pairs, const PairList& wall_pairs, const typename Law::Params& law_params,
+                              bool rotation, ParamsOf params_of, WallParamsOf wall_params) {
+  const Particles& p = scene.particles;
+  const size_t n = p.size();
+  std::vector<double> kt(n, 0.0), kr(n, 0.0);
+  for (size_t c = 0; c < pairs.size(); ++c) {
+    const uint32_t i = pairs.first[c], j = pairs.second[c];
+    const typename Law::Params& pc = params_of(c);
+    double kn = Law::max_normal_stiffness(pc, p.radius[i], p.radius[j]);
+    double ks = Law::max_shear_stiffness(pc, p.radius[i], p.radius[j]);
+    kt[i] += std::max(kn, ks);
+    kt[j] += std::max(kn, ks);
+    const double krot = Law::max_rotational_stiffness(pc, 2 * p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]));
+    kr[i] += ks * p.radius[i] * p.radius[i] + krot;
+    kr[j] += ks * p.radius[j] * p.radius[j] + krot;
+  }
+  for (size_t c = 0; c < wall_pairs.size(); ++c) {
+    const uint32_t i = wall_pairs.second[c];
+    const typename Law::Params& pw = wall_params(wall_pairs.first[c]);
+    double kn = Law::max_normal_stiffness(pw, p.radius[i], 0);
+    double ks = Law::max_shear_stiffness(pw, p.radius[i], 0);
+    kt[i] += std::max(kn, ks);
+    kr[i] += ks * p.radius[i] * p.radius[i] + Law::max_rotational_stiffness(pw, p.radius[i]);
+  }
+  double best = 1e300;
+  for (size_t i = 0; i < n; ++i) {
+    // A particle with no neighbour yet will meet at least one: count one contact.
+    double k = std::max(kt[i], Law::max_normal_stiffness(law_params, p.radius[i], p.radius[i]));
+    best = std::min(best, std::sqrt(p.mass[i] / k));
+    if (rotation && kr[i] > 0) best = std::min(best, std::sqrt(p.inertia[i] / kr[i]));
+  }
+  return best;
+}
+
 // With clumps, per body: a clump's translational stiffness is the sum over its members' contacts, its
 // rotational one Σ k·ℓ² + k_rot with ℓ the contact point's lever arm about the clump's centroid, against
-// the clump's own mass and inertia; free discs as ContactForces::critical_timestep counts them (the rotation of
-// free discs only when the law needs it). `params_of(c)` and `wall_params(w)` give each contact's parameters.
+// the clump's own mass and inertia; free discs as disc_critical_timestep counts them.
 template <class Law, class ParamsOf, class WallParamsOf>
 double clump_critical_timestep(const Scene& scene, const PairList& pairs, const PairList& wall_pairs, const typename Law::Params& law_params,
                              bool rotation, ParamsOf params_of, WallParamsOf wall_params) {
@@ -107,6 +147,64 @@ double clump_critical_timestep(const Scene& scene, const PairList& pairs, const 
     }
   }
   return best;
+}
+
+// The sums over touching contacts (and bonds apart) that measurements read; `disc_sums`, when given, each
+// disc's share of the stress (ContactModel::sums).
+template <class Law, class ParamsOf, class WallParamsOf>
+ContactSums contact_sums(const Scene& scene, const PairList& pairs, const std::vector<typename Law::State>& state, const PairList& wall_pairs,
+                         const std::vector<typename Law::State>& wall_state, ParamsOf params_of, WallParamsOf wall_params,
+                         std::vector<double>* disc_sums) {
+  using State = typename Law::State;
+  const Particles& p = scene.particles;
+  ContactSums out;
+  const bool clumped = !scene.clumps.empty();
+  if (disc_sums) disc_sums->assign(4 * p.size(), 0.0);
+  auto add = [&](uint32_t i, const Vec2& branch, const Vec2& f) {  // i's branch to the contact, the force on i
+    const double m[4] = {branch.x() * f.x(), branch.x() * f.y(), branch.y() * f.x(), branch.y() * f.y()};
+    for (int k = 0; k < 4; ++k) out.stress[k / 2][k % 2] -= m[k];
+    for (int k = 0; disc_sums && k < 4; ++k) (*disc_sums)[4 * size_t(i) + k] -= m[k];
+  };
+  for (size_t c = 0; c < pairs.size(); ++c) {
+    const uint32_t i = pairs.first[c], j = pairs.second[c];
+    Vec2 n;
+    ContactKinematics k{};
+    bool touching = detail::particle_pair_kinematics(p, i, j, scene.dt, n, k);
+    if (!touching && !Law::acts_apart(state[c])) continue;
+    const State& s = state[c];
+    const Vec2 fj = s.fn * n + s.fs * perp(n);
+    ++out.particle_contacts;
+    out.max_overlap_ratio = std::max(out.max_overlap_ratio, k.overlap / std::min(p.radius[i], p.radius[j]));
+    out.sum_force += fj.norm();
+    if (clumped) {  // the branch from the body's centre: a member alone is not in equilibrium, its clump is
+      const Vec2 point = p.pos[i] + p.radius[i] * n;
+      add(i, point - body_centre(p, scene.clumps, i), -fj);
+      add(j, point - body_centre(p, scene.clumps, j), fj);
+    } else {
+      add(i, p.radius[i] * n, -fj);
+      add(j, -p.radius[j] * n, fj);
+    }
+    k.ri = p.radius[i];
+    k.rj = p.radius[j];
+    out.strain_energy += Law::strain_energy(s, k, params_of(c));
+  }
+  for (size_t c = 0; c < wall_pairs.size(); ++c) {
+    const Wall& w = scene.walls[wall_pairs.first[c]];
+    const uint32_t i = wall_pairs.second[c];
+    Vec2 n;
+    ContactKinematics k{};
+    bool touching = detail::wall_pair_kinematics(p, w, i, scene.dt, n, k);
+    if (!touching && !Law::acts_apart(wall_state[c])) continue;
+    const State& s = wall_state[c];
+    const Vec2 on_wall = s.fn * n + s.fs * perp(n);
+    ++out.wall_contacts;
+    out.max_overlap_ratio = std::max(out.max_overlap_ratio, k.overlap / p.radius[i]);
+    out.sum_force += on_wall.norm();
+    add(i, clumped ? Vec2(p.pos[i] + p.radius[i] * n - body_centre(p, scene.clumps, i)) : Vec2(p.radius[i] * n), -on_wall);
+    k.ri = p.radius[i];
+    out.strain_energy += Law::strain_energy(s, k, wall_params(wall_pairs.first[c]));
+  }
+  return out;
 }
 
 }  // namespace rockdem

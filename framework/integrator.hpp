@@ -4,6 +4,9 @@
 // imposed velocity.
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include <omp.h>
 
 #include "framework/particles.hpp"
 
@@ -22,8 +25,10 @@ inline double damped(double f, double v, double alpha) {
 
 // With `Clumped`, clump members are left to the clump pass (framework/clumps.hpp), which needs their places
 // unchanged: it sums their forces' moments about the clump's centroid at the places they acted at.
+// `ranges` (threads + 1 bounds, or nullptr for equal parts): the particles each thread integrates, the contact
+// pass's (ContactModel::particle_ranges) so that each thread reads the forces its own core wrote.
 template <bool Rotation, bool Clumped = false>
-MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, int threads) {
+MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, int threads, const std::vector<size_t>* ranges = nullptr) {
   double max_disp2 = 0, max_step2 = 0;  // max is exact in any order: thread count does not matter
   long not_finite = 0;
   const long n = long(p.size());
@@ -37,8 +42,13 @@ MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, in
   const double* torque = p.torque.data();
   const double* inv_i = p.inv_inertia.data();
   const int32_t* clump = p.clump.data();
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_disp2, max_step2) reduction(+ : not_finite) if (threads > 1)
-  for (long i = 0; i < n; ++i) {
+#pragma omp parallel num_threads(threads) reduction(max : max_disp2, max_step2) reduction(+ : not_finite) if (threads > 1)
+  {
+  const long parts = omp_get_num_threads(), part = omp_get_thread_num();
+  const bool given = ranges && long(ranges->size()) == parts + 1 && long(ranges->back()) == n;
+  const long lo = given ? long((*ranges)[size_t(part)]) : n * part / parts;
+  const long hi = given ? long((*ranges)[size_t(part) + 1]) : n * (part + 1) / parts;
+  for (long i = lo; i < hi; ++i) {
     if constexpr (Clumped)
       if (clump[i] >= 0) continue;
     Vec2 v = vel[i];
@@ -61,6 +71,7 @@ MotionStats integrate(Particles& p, double dt, double alpha, const Vec2* ref, in
       if (!(fixed[i] & 4)) omega[i] += damped(torque[i], omega[i], alpha) * inv_i[i] * dt;
       angle[i] += omega[i] * dt;
     }
+  }
   }
   return {max_disp2, max_step2, not_finite};
 }

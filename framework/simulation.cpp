@@ -105,8 +105,9 @@ void Simulation::step(const std::vector<Controller*>& controllers) {
   const Vec2* ref = neighbors.reference_positions().data();
   MotionStats ms;
   if (scene.clumps.empty()) {
-    ms = rotation ? integrate<true>(p, scene.dt, scene.local_damping, ref, threads)
-                  : integrate<false>(p, scene.dt, scene.local_damping, ref, threads);
+    const std::vector<size_t>* ranges = contacts->particle_ranges(threads);
+    ms = rotation ? integrate<true>(p, scene.dt, scene.local_damping, ref, threads, ranges)
+                  : integrate<false>(p, scene.dt, scene.local_damping, ref, threads, ranges);
   } else {
     // The free discs, then the clumps, which place their members rigidly.
     ms = rotation ? integrate<true, true>(p, scene.dt, scene.local_damping, ref, threads)
