@@ -9,7 +9,8 @@ diameters d (curve.csv's `mean_diameter`), so that they mean the same at every r
 is every bond within 3 d of the left or right surface (the discs' extreme x at the test's start), the flaw band every bond within
 3 d of a flaw's outline (its segment widened by half the aperture), the rest the interior. A bond's place is
 the midpoint of its two discs' centres in the final state (the axial strain at the end is about 0.2 %: the
-places move by well under a disc). OUT_FOLDER/bands.csv gets one row per run and band. The crack analysis
+places move by well under a disc). OUT_FOLDER/bands.csv gets one row per run and band (with, per break mode, the
+share of the band's breaks and the share of those under a tensile normal force). The crack analysis
 (components/analysis/CRACKS.md) names a crack's origin "tip" only within 3 d of a tip, a zone that shrinks with
 the discs; OUT_FOLDER/crack_starts.csv gives each run's macro-cracks by their start point's distance from the
 nearest flaw outline in flaw lengths L, a physical measure. stdout: both as mean ± sd over the runs.
@@ -65,6 +66,7 @@ def analyse(folder):
     ev_points = h["events/point"][:]
     ev_mode = h["events/mode"][:]
     ev_time = h["events/time"][:]
+    ev_fn = h["events/normal_force"][:]  # compression positive
     flaws = h["flaws/geometry"][:] if "flaws/geometry" in h else np.zeros((0, 6))
     d = float(header_value(f"{folder}/curve.csv", "mean_diameter"))
     law = header_value(f"{folder}/curve.csv", "law")
@@ -117,7 +119,9 @@ def analyse(folder):
             "breaks_share": float(np.sum(in_band) / max(1, len(ev_band))),
         }
         for code, name in MODES.items():
-            row[f"{name}_share_of_band"] = float(np.sum(in_band & (ev_mode == code)) / max(1, np.sum(in_band)))
+            of_mode = in_band & (ev_mode == code)
+            row[f"{name}_share_of_band"] = float(np.sum(of_mode) / max(1, np.sum(in_band)))
+            row[f"{name}_under_tension"] = float(np.sum(of_mode & (ev_fn < 0)) / np.sum(of_mode)) if np.any(of_mode) else float("nan")
         rows.append(row)
     return rows, crack_row
 
@@ -155,6 +159,14 @@ def main():
         modes = " / ".join(f"{100 * np.mean([r[f'{m}_share_of_band'] for r in sel]):.0f}" for m in ("rolling", "shear", "tension"))
         print(f"| {band} | {mean_sd([r['bond_share'] for r in sel])} | {mean_sd([r['breaks_to_peak_share'] for r in sel])} | "
               f"{mean_sd([r['breaks_share'] for r in sel])} | {modes} % |")
+    print()
+    def under_tension(m):  # pooled over the runs and bands: breaks of mode m under tension / breaks of mode m
+        of_mode = [r["breaks"] * r[f"{m}_share_of_band"] for r in rows]
+        under = [n * r[f"{m}_under_tension"] for n, r in zip(of_mode, rows) if n > 0]
+        return sum(under) / sum(of_mode) if sum(of_mode) > 0 else None
+    shares = [(m, under_tension(m)) for m in MODES.values()]
+    print("Breaks under a tensile normal force (all the runs' breaks of each mode):",
+          ", ".join(f"{m} {100 * v:.0f} %" for m, v in shares if v is not None))
     print()
     print("| macro-cracks a run | named tip / face / far-field | starting within 0.25 L / 0.5 L of a flaw | median start distance | micro-cracks of cracks starting within 0.5 L |")
     print("|---|---|---|---|---|")
