@@ -86,7 +86,7 @@ foreach(doc README.md framework/README.md framework/RUN_FOLDER.md framework/cli/
             scenarios/ldb/README.md scenarios/ldb/measured/README.md scenarios/ldb/measured/clumps/README.md
             scenarios/ldb/measured/rigid_grains/README.md scenarios/ldb/measured/interaction_range/README.md
             scenarios/ldb/measured/settling/README.md
-            scenarios/flaws/README.md scenarios/tutorial/README.md scenarios/bench/README.md scenarios/bench/granular_10k/SOURCE.md
+            scenarios/flaws/README.md scenarios/flaws/measured/double_flaw_60_places/README.md scenarios/tutorial/README.md scenarios/bench/README.md scenarios/bench/granular_10k/SOURCE.md
             tests/README.md tests/verification/README.md
             scenarios/flaws/measured/double_flaw_sweep/cracks_parallel_bond_75deg_seed2.svg
             scenarios/ldb/measured/routes_plane.md scenarios/ldb/measured/routes_plane.svg)

@@ -48,7 +48,7 @@ class ContactChunks {
   // The particles each thread integrates after the pass: contiguous ranges [bounds[t], bounds[t + 1]) cut
   // where chunk t's first particle begins (the pairs are sorted by their first particle), so that a thread
   // integrates the particles whose forces it wrote, not those of the other core's cache (on the granular bench
-  // the thread integrating the upper half of an even split took 1.35 × the other, 2026-12-24).
+  // the thread integrating the upper half of an even split took 1.36 × the other, 2026-12-24).
   const std::vector<size_t>& particle_bounds() const { return particle_bounds_; }
   // Changes whenever the owners do (what a list kept per owner must follow).
   uint64_t owners_version() const { return owners_version_; }

@@ -14,8 +14,8 @@ namespace detail {
 
 // The contact passes call these once per candidate pair. GCC stopped inlining the pair geometry into the serial
 // pass once the translation unit that instantiates every law grew (ce88194), and the call cost the granular step
-// 38 % at one thread: the pieces below are forced inline. particle_pair_kinematics, the threaded pass's, is not
-// (contact_loop.hpp says why).
+// 38 % at one thread: the pieces below are forced inline. particle_pair_kinematics, used outside the step, is
+// not.
 #define ROCKDEM_HOT_INLINE [[gnu::always_inline]] inline
 
 // The relative motion of the pair along n (for touching pairs, and for bonded pairs that act apart).
@@ -56,7 +56,7 @@ ROCKDEM_HOT_INLINE void particle_pair_motion(const Particles& p, uint32_t i, uin
 }
 
 // Kinematics of the pair (i, j): returns false when the discs do not touch (n and the overlap are set either way,
-// the motion only for touching pairs), for the passes outside the step (sums, probes); both contact passes use
+// the motion only for touching pairs), for the stress and energy sums outside the step; both contact passes use
 // the pieces above.
 inline bool particle_pair_kinematics(const Particles& p, uint32_t i, uint32_t j, double dt, Vec2& n, ContactKinematics& k) {
   Vec2 d = p.pos[j] - p.pos[i];

@@ -155,8 +155,9 @@ class ContactForces final : public ContactModel, public ContactProbe {
     {
 #pragma omp for schedule(static, 1)
       for (int t = 0; t < threads; ++t) run_chunk(p, dt, t);
-      // The slots are the higher chunks' shares for particles the first chunk owns (its thread's cache). Both
-      // steps out of line: inlined, they cost the contact loop its registers (bonded bench, 2 threads: +22 %).
+      // The slots are the higher chunks' shares for particles a lower chunk owns (at two threads, the first: the
+      // master's cache). Both steps out of line: inlined, they cost the contact loop its registers (bonded bench,
+      // two threads, 0.0258 → 0.0316 µs per particle-step).
 #pragma omp master
       add_slots(p, threads);
 #pragma omp barrier

@@ -117,7 +117,7 @@ class ContactModel {
   // Merge stored state into the new candidate lists (state of pairs that stay is kept).
   virtual void sync(const NeighborList& nl) = 0;
   // Sets every particle's force and torque to the sum over its contacts, and every wall's force. threads > 1
-  // splits the particle–particle contacts; the result is bit-identical whatever the count.
+  // splits the particle–particle and the wall contacts; the result is bit-identical whatever the count.
   virtual void compute(Scene& scene, int threads) = 0;
   // After a threaded compute with `threads` threads: the particle ranges [r[t], r[t + 1]) whose forces thread t
   // wrote, for the integration to split the same way; nullptr after a serial one.

@@ -131,12 +131,13 @@ TEST_CASE("specimen: a run started from the saved specimen continues exactly as 
   for (size_t k = 0; k < full_shear.size(); ++k) REQUIRE(resumed.rows[k] == full_shear[k]);
 }
 
-TEST_CASE("determinism: 1 and 2 threads give bit-identical states", "[e2e][threads]") {
-  // The 10,000-disc benchmark scene, large enough for the threaded contact pass to split the work.
+TEST_CASE("determinism: 1, 2 and 3 threads give bit-identical states", "[e2e][threads]") {
+  // The 10,000-disc benchmark scene, large enough for the threaded contact pass to split the work. Three threads
+  // (on any core count): a middle chunk owns discs that a higher chunk leaves slots for, and walls go three ways.
   const std::string bench = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/bench/granular_10k.yaml";
   std::vector<std::vector<Vec2>> positions;
   std::vector<std::string> series;
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     std::string out = test::temp_dir("threads_" + std::to_string(threads));
     auto r = test::run_cli("run " + bench + " --set phases.0.stop.steps=400 --set recorders.0.every=50 --threads " +
                            std::to_string(threads) + " --quiet --out " + out);
@@ -146,8 +147,10 @@ TEST_CASE("determinism: 1 and 2 threads give bit-identical states", "[e2e][threa
     series.push_back(test::read_text(out + "/series.csv"));
   }
   REQUIRE(positions[0].size() == 10000);
-  CHECK(std::memcmp(positions[0].data(), positions[1].data(), positions[0].size() * sizeof(Vec2)) == 0);
-  CHECK(series[0] == series[1]);
+  for (size_t k = 1; k < positions.size(); ++k) {
+    CHECK(std::memcmp(positions[0].data(), positions[k].data(), positions[0].size() * sizeof(Vec2)) == 0);
+    CHECK(series[0] == series[k]);
+  }
 }
 
 TEST_CASE("restart: bonds partly broken, saved, loaded and continued — identical to the uninterrupted run", "[e2e][restart][bonds][slow]") {
@@ -180,10 +183,10 @@ TEST_CASE("restart: bonds partly broken, saved, loaded and continued — identic
   CHECK(test::read_text(full + "/events.csv") == test::read_text(resumed + "/events.csv"));
 }
 
-TEST_CASE("determinism: a bonded run breaks the same bonds in the same order on 1 and 2 threads", "[e2e][threads][bonds]") {
+TEST_CASE("determinism: a bonded run breaks the same bonds in the same order on 1, 2 and 3 threads", "[e2e][threads][bonds]") {
   const std::string bench = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/bench/bonded_10k.yaml";
   std::vector<std::string> events, series;
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     std::string out = test::temp_dir("bonded_threads_" + std::to_string(threads));
     auto r = test::run_cli("run " + bench + " --set phases.0.stop.steps=3000 --threads " + std::to_string(threads) +
                            " --quiet --out " + out);
@@ -193,8 +196,10 @@ TEST_CASE("determinism: a bonded run breaks the same bonds in the same order on 
     series.push_back(test::read_text(out + "/series.csv"));
   }
   CHECK(std::count(events[0].begin(), events[0].end(), '\n') > 10);  // bonds did break
-  CHECK(events[0] == events[1]);
-  CHECK(series[0] == series[1]);
+  for (size_t k = 1; k < events.size(); ++k) {
+    CHECK(events[0] == events[k]);
+    CHECK(series[0] == series[k]);
+  }
 }
 
 TEST_CASE("resume: a killed run continues from its checkpoint to the same result", "[e2e][restart][slow]") {

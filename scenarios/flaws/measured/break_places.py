@@ -5,10 +5,13 @@ flaws, before and after the peak, and by break mode; and where its macro-cracks 
     /usr/bin/python3 scenarios/flaws/measured/break_places.py OUT_FOLDER RUN_FOLDER...
 
 Each RUN_FOLDER is a `rockdem run` folder of a uniaxial test (run.h5, curve.csv). The bands are in mean disc
-diameters d (curve.csv's `mean_diameter`), so that they mean the same at every resolution: the lateral band
-is every bond within 3 d of the left or right surface (the discs' extreme x at the test's start), the flaw band every bond within
-3 d of a flaw's outline (its segment widened by half the aperture), the rest the interior. A bond's place is
-the midpoint of its two discs' centres in the final state (the axial strain at the end is about 0.2 %: the
+diameters d (curve.csv's `mean_diameter`), so that they mean the same at every resolution: the flaw band is
+every bond within 3 d of a flaw's outline (its segment widened by half the aperture), else the lateral band
+every bond within 3 d of the left or right surface (the discs' extreme x at the test's start), the rest the
+interior. The bonds are those of the final contact list, intact or broken, and every pair an event broke (a
+broken bond whose discs moved apart leaves the list); the breaks are the reported phase's (from curve.csv's
+`first_event`, as the crack analysis counts them). A bond's place is the midpoint of its two discs' centres in
+the final state (the axial strain at the end is about 0.2 %: the
 places move by well under a disc). OUT_FOLDER/bands.csv gets one row per run and band (with, per break mode, the
 share of the band's breaks and the share of those under a tensile normal force). The crack analysis
 (components/analysis/CRACKS.md) names a crack's origin "tip" only within 3 d of a tip, a zone that shrinks with
@@ -16,6 +19,7 @@ the discs; OUT_FOLDER/crack_starts.csv gives each run's macro-cracks by their st
 nearest flaw outline in flaw lengths L, a physical measure. stdout: both as mean ± sd over the runs.
 """
 import csv
+import json
 import math
 import os
 import sys
@@ -62,11 +66,16 @@ def analyse(folder):
         raise SystemExit(f"{folder}/run.h5: the law {h['contacts'].attrs.get('law')} stores no bond status")
     status = h["contacts/state"][:, fields.index("status")]
     ever_bonded = (status == 1) | (status == 2)
-    mids = 0.5 * (pos[first[ever_bonded]] + pos[second[ever_bonded]])
-    ev_points = h["events/point"][:]
-    ev_mode = h["events/mode"][:]
-    ev_time = h["events/time"][:]
-    ev_fn = h["events/normal_force"][:]  # compression positive
+    start = int(header_value(f"{folder}/curve.csv", "first_event"))
+    ev_points = h["events/point"][start:]
+    ev_mode = h["events/mode"][start:]
+    ev_time = h["events/time"][start:]
+    ev_fn = h["events/normal_force"][start:]  # compression positive
+    ev_i, ev_j = h["events/particle_i"][:], h["events/particle_j"][:]
+    pairs = set(zip(first[ever_bonded].tolist(), second[ever_bonded].tolist()))
+    pairs |= {(min(a, b), max(a, b)) for a, b in zip(ev_i.tolist(), ev_j.tolist())}
+    pair_i, pair_j = (np.array(v, dtype=np.int64) for v in zip(*sorted(pairs)))
+    mids = 0.5 * (pos[pair_i] + pos[pair_j])
     flaws = h["flaws/geometry"][:] if "flaws/geometry" in h else np.zeros((0, 6))
     d = float(header_value(f"{folder}/curve.csv", "mean_diameter"))
     law = header_value(f"{folder}/curve.csv", "law")
@@ -87,10 +96,14 @@ def analyse(folder):
     starts = cracks[["start_x[m]", "start_y[m]"]].to_numpy()
     flaw_length = float(np.min(flaws[:, 2])) if len(flaws) else float("nan")
     start_distance = flaw_distance(starts, flaws) / flaw_length
+    with open(f"{folder}/report.json") as f:
+        report = json.load(f)
     crack_row = {
         "run": folder.rstrip("/").split("/")[-1],
         "law": law,
         "particles": len(pos),
+        "peak_MPa": float(report["peak_stress"]) / 1e6,
+        "coalescence_MPa": float(report["coalescence_stress"]) / 1e6 if report.get("coalescence_stress") is not None else float("nan"),
         "macro_cracks": len(cracks),
         "named_tip": int(np.sum(cracks["origin"] == "tip")),
         "named_face": int(np.sum(cracks["origin"] == "face")),
@@ -151,7 +164,11 @@ def main():
         crack_rows.append(c)
     write(f"{out}/bands.csv", rows)
     write(f"{out}/crack_starts.csv", crack_rows)
-    print(f"{len(crack_rows)} runs; bands of {BAND_DIAMETERS:g} mean disc diameters; mean ± sd over the runs")
+    c = crack_rows
+    coalesced = sum(not math.isnan(r["coalescence_MPa"]) for r in c)
+    print(f"{len(c)} runs; peak {mean_sd([r['peak_MPa'] for r in c], 1, ' MPa')}; the flaws coalesce in {coalesced} of {len(c)}")
+    print()
+    print(f"Bands of {BAND_DIAMETERS:g} mean disc diameters; mean ± sd over the runs")
     print("| band | share of the bonds | share of the breaks to the peak | share of all breaks | rolling / shear / tension share of the band's breaks |")
     print("|---|---|---|---|---|")
     for band in ("lateral", "flaw", "interior"):
@@ -167,10 +184,21 @@ def main():
     shares = [(m, under_tension(m)) for m in MODES.values()]
     print("Breaks under a tensile normal force (all the runs' breaks of each mode):",
           ", ".join(f"{m} {100 * v:.0f} %" for m, v in shares if v is not None))
+    total = sum(r["breaks"] for r in rows)
+    print("Breaks of each mode (all the runs):", ", ".join(
+        f"{m} {100 * sum(r['breaks'] * r[f'{m}_share_of_band'] for r in rows) / total:.0f} %" for m in MODES.values()
+        if any(r[f"{m}_share_of_band"] > 0 for r in rows)))
+
+    def per_bond(band):  # the band's breaks before the peak per bond, over the interior's
+        sel = {r["run"]: r for r in rows if r["band"] == band}
+        inner = {r["run"]: r for r in rows if r["band"] == "interior"}
+        return [(sel[k]["breaks_to_peak_share"] / sel[k]["bond_share"]) / (inner[k]["breaks_to_peak_share"] / inner[k]["bond_share"])
+                for k in sel if sel[k]["bond_share"] > 0 and inner[k]["breaks_to_peak_share"] > 0]
+    print("Breaks before the peak per bond, over the interior's: flaw band", mean_sd(per_bond("flaw"), 1, " ×") + ";",
+          "lateral band", mean_sd(per_bond("lateral"), 1, " ×"))
     print()
     print("| macro-cracks a run | named tip / face / far-field | starting within 0.25 L / 0.5 L of a flaw | median start distance | micro-cracks of cracks starting within 0.5 L |")
     print("|---|---|---|---|---|")
-    c = crack_rows
     print(f"| {mean_sd([r['macro_cracks'] for r in c], 1, '')} | "
           f"{np.mean([r['named_tip'] for r in c]):.1f} / {np.mean([r['named_face'] for r in c]):.1f} / {np.mean([r['named_far_field'] for r in c]):.1f} | "
           f"{mean_sd([r['start_within_0.25L'] for r in c])} / {mean_sd([r['start_within_0.5L'] for r in c])} | "

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The double flaw at 60° (scenarios/flaws/double_flaw.yaml), seeds 1–5: jiang_bond at 827, 3,308 and 13,230
-# discs and parallel_bond at 3,308, then break_places.py on each set. Two runs at once, one thread each; about
-# 12 minutes on the project's 2-core machine (the 13,230-disc specimen, if not in the cache, 4 more).
+# discs and parallel_bond at 3,308, then break_places.py on each set. Two runs at once, one thread each; 5 minutes
+# on the project's 2-core machine with the specimens in the cache (building the 13,230-disc one takes about 4 more).
 # Usage: scenarios/flaws/measured/double_flaw_60_places/run_places.sh [ROCKDEM] [WORK_FOLDER]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
