@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The double flaw at 60° (scenarios/flaws/double_flaw.yaml), seeds 1–5: jiang_bond at 827, 3,308 and 13,230
-# discs and parallel_bond at 3,308, then break_places.py on each set. Two runs at once, one thread each; 5 minutes
-# on the project's 2-core machine with the specimens in the cache (building the 13,230-disc one takes about 4 more).
+# discs, parallel_bond at 3,308 and two variants of jiang_bond at 3,308, then break_places.py on each set. Two runs
+# at once, one thread each; 4 minutes on the project's 2-core machine with the specimens in the cache
+# (building the 13,230-disc one takes about 4 more).
 # Usage: scenarios/flaws/measured/double_flaw_60_places/run_places.sh [ROCKDEM] [WORK_FOLDER]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -9,18 +10,23 @@ root=$(cd "$here/../../../.." && pwd)
 rockdem=${1:-$root/build/rockdem}
 work=${2:-$(mktemp -d)}
 [ -x "$rockdem" ] || { echo "$0: $rockdem is not an executable" >&2; exit 2; }
+# name, law, r_min, r_max, and any further --set of the set (the last two: experiments on the shipped jiang_bond
+# set, not calibrated sets: no unbonded pairs, and a strength scatter of 5 % instead of 20 %).
 sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3mm 0.498mm"
-      "parallel_bond_3308 parallel_bond 0.3mm 0.498mm" "jiang_bond_13230 jiang_bond 0.15mm 0.249mm")
+      "parallel_bond_3308 parallel_bond 0.3mm 0.498mm" "jiang_bond_13230 jiang_bond 0.15mm 0.249mm"
+      "jiang_bond_unbonded_0_3308 jiang_bond 0.3mm 0.498mm --set contact_law.unbonded_fraction=0"
+      "jiang_bond_scatter_0.05_3308 jiang_bond 0.3mm 0.498mm --set contact_law.scatter_cv=0.05")
 jobs=()
 for s in "${sets[@]}"; do
-  read -r name law r_min r_max <<<"$s"
+  read -r name law r_min r_max extra <<<"$s"
   for seed in 1 2 3 4 5; do
-    jobs+=("$rockdem run $root/scenarios/flaws/double_flaw.yaml --set law=$law --set vars.r_min=$r_min --set vars.r_max=$r_max --set vars.angle=60deg --set seed=$seed --out $work/$name/seed$seed --threads 1 --quiet")
+    jobs+=("$rockdem run $root/scenarios/flaws/double_flaw.yaml --set law=$law --set vars.r_min=$r_min --set vars.r_max=$r_max --set vars.angle=60deg --set seed=$seed ${extra:-} --out $work/$name/seed$seed --threads 1 --quiet")
   done
 done
 printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} sh -c "{}"
 for s in "${sets[@]}"; do
   read -r name _ <<<"$s"
+  mkdir -p "$here/$name"
   /usr/bin/python3 "$here/../break_places.py" "$here/$name" "$work/$name"/seed{1,2,3,4,5} > "$here/$name/summary.md"
   echo "$name: $(grep -l '"coalescence_stress": [0-9]' "$work/$name"/seed*/report.json 2>/dev/null | wc -l) of 5 coalesced"
 done
