@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The double flaw at 60° (scenarios/flaws/double_flaw.yaml), seeds 1–5: jiang_bond at 827, 3,308 and 13,230
-# discs, parallel_bond at 3,308 and two variants of jiang_bond at 3,308, then break_places.py on each set. Two runs
-# at once, one thread each; 7 minutes on the project's 2-core machine with the specimens in the cache
+# discs, parallel_bond at 3,308, variants of jiang_bond at 3,308 and both laws at 13,230 run past the peak, then break_places.py on each set. Two runs
+# at once, one thread each; 18 minutes on the project's 2-core machine with the specimens in the cache
 # (building the 13,230-disc one takes about 4 more).
 # Usage: scenarios/flaws/measured/double_flaw_60_places/run_places.sh [ROCKDEM] [WORK_FOLDER]
 set -euo pipefail
@@ -16,7 +16,8 @@ work=${2:-$(mktemp -d)}
 # the moment strength at a third of its bound (the elastic strip's first-yield moment, as the parallel bond's);
 # the shear envelope's peak at 150 instead of 300 MPa; kn/ks 1.2 instead of 2; the test run on to 70 % below its
 # peak instead of 30 %; the first two together; no unbonded pairs and no scatter, where the seeds then draw nothing
-# and the five runs are one).
+# and the five runs are one); last, both shipped sets at 13,230 discs
+# run on to 70 % below the peak.
 sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3mm 0.498mm"
       "parallel_bond_3308 parallel_bond 0.3mm 0.498mm" "jiang_bond_13230 jiang_bond 0.15mm 0.249mm"
       "jiang_bond_unbonded_0_3308 jiang_bond 0.3mm 0.498mm --set contact_law.unbonded_fraction=0"
@@ -28,7 +29,9 @@ sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3m
       "jiang_bond_stiffness_ratio_1.2_3308 jiang_bond 0.3mm 0.498mm --set contact_law.stiffness_ratio=1.2"
       "jiang_bond_peak_drop_0.7_3308 jiang_bond 0.3mm 0.498mm --set phases.1.stop.peak_drop=0.7"
       "jiang_bond_unbonded_0_scatter_0.05_3308 jiang_bond 0.3mm 0.498mm --set contact_law.unbonded_fraction=0 --set contact_law.scatter_cv=0.05"
-      "jiang_bond_unbonded_0_no_scatter_3308 jiang_bond 0.3mm 0.498mm --set contact_law.unbonded_fraction=0 --set contact_law.strength_scatter=none")
+      "jiang_bond_unbonded_0_no_scatter_3308 jiang_bond 0.3mm 0.498mm --set contact_law.unbonded_fraction=0 --set contact_law.strength_scatter=none"
+      "jiang_bond_peak_drop_0.7_13230 jiang_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7"
+      "parallel_bond_peak_drop_0.7_13230 parallel_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7")
 jobs=()
 for s in "${sets[@]}"; do
   read -r name law r_min r_max extra <<<"$s"
