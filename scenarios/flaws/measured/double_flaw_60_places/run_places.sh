@@ -18,7 +18,7 @@ work=${2:-$(mktemp -d)}
 # peak instead of 30 %; the first two together; no unbonded pairs and no scatter, where the seeds then draw nothing
 # and the five runs are one); the strip's tensile strength
 # raised to 600, 1,000 and 2,000 MPa (the last two with no unbonded pairs, and with the shear peak at 200 MPa);
-# last, both shipped sets at 13,230 discs
+# the parallel bond's calibrated set (scenarios/ldb/measured/calibrate_parallel_bond/, rounded); last, both shipped sets at 13,230 discs
 # run on to 70 % below the peak.
 sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3mm 0.498mm"
       "parallel_bond_3308 parallel_bond 0.3mm 0.498mm" "jiang_bond_13230 jiang_bond 0.15mm 0.249mm"
@@ -37,6 +37,7 @@ sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3m
       "jiang_bond_tensile_2000MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=2000MPa"
       "jiang_bond_tensile_1000MPa_unbonded_0_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=1000MPa --set contact_law.unbonded_fraction=0"
       "jiang_bond_tensile_1000MPa_shear_200MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=1000MPa --set contact_law.shear_strength=200MPa"
+      "parallel_bond_calibrated_3308 parallel_bond 0.3mm 0.498mm --set contact_law.tensile_strength=50MPa --set contact_law.shear_strength=363.1MPa --set contact_law.modulus=78.23GPa --set contact_law.bond_modulus=58.30GPa"
       "jiang_bond_peak_drop_0.7_13230 jiang_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7"
       "parallel_bond_peak_drop_0.7_13230 parallel_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7")
 jobs=()
