@@ -17,7 +17,7 @@ work=${2:-$(mktemp -d)}
 # the shear envelope's peak at 150 instead of 300 MPa; kn/ks 1.2 instead of 2; the test run on to 70 % below its
 # peak instead of 30 %; the first two together; no unbonded pairs and no scatter, where the seeds then draw nothing
 # and the five runs are one); the strip's tensile strength
-# raised to 600, 1,000 and 2,000 MPa (the last two with no unbonded pairs, and with the shear peak at 200 MPa);
+# raised to 600, 800, 1,000 and 2,000 MPa (the last two with no unbonded pairs, and with the shear peak at 200 MPa);
 # the parallel bond's calibrated set (scenarios/ldb/measured/calibrate_parallel_bond/, rounded); last, both shipped sets at 13,230 discs
 # run on to 70 % below the peak.
 sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3mm 0.498mm"
@@ -33,6 +33,7 @@ sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3m
       "jiang_bond_unbonded_0_scatter_0.05_3308 jiang_bond 0.3mm 0.498mm --set contact_law.unbonded_fraction=0 --set contact_law.scatter_cv=0.05"
       "jiang_bond_unbonded_0_no_scatter_3308 jiang_bond 0.3mm 0.498mm --set contact_law.unbonded_fraction=0 --set contact_law.strength_scatter=none"
       "jiang_bond_tensile_600MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=600MPa"
+      "jiang_bond_tensile_800MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=800MPa"
       "jiang_bond_tensile_1000MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=1000MPa"
       "jiang_bond_tensile_2000MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=2000MPa"
       "jiang_bond_tensile_1000MPa_unbonded_0_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=1000MPa --set contact_law.unbonded_fraction=0"
