@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The double flaw at 60° (scenarios/flaws/double_flaw.yaml), seeds 1–5: jiang_bond at 827, 3,308 and 13,230
 # discs, parallel_bond at 3,308, variants of jiang_bond at 3,308 and both laws at 13,230 run past the peak, then break_places.py on each set. Two runs
-# at once, one thread each; 20 minutes on the project's 2-core machine with the specimens in the cache
+# at once, one thread each; 21 minutes on the project's 2-core machine with the specimens in the cache
 # (building the 13,230-disc one takes about 4 more).
 # Usage: scenarios/flaws/measured/double_flaw_60_places/run_places.sh [ROCKDEM] [WORK_FOLDER]
 set -euo pipefail
@@ -17,7 +17,8 @@ work=${2:-$(mktemp -d)}
 # the shear envelope's peak at 150 instead of 300 MPa; kn/ks 1.2 instead of 2; the test run on to 70 % below its
 # peak instead of 30 %; the first two together; no unbonded pairs and no scatter, where the seeds then draw nothing
 # and the five runs are one); the strip's tensile strength
-# raised to 600, 800, 1,000 and 2,000 MPa (the last two with no unbonded pairs, and with the shear peak at 200 MPa);
+# raised to 600, 800, 1,000 and 2,000 MPa (1,000 MPa also with no unbonded pairs and with the shear peak at 200 MPa,
+# 1,000 and 2,000 MPa with 45 % of the pairs unbonded);
 # the parallel bond's calibrated set (scenarios/ldb/measured/calibrate_parallel_bond/, rounded); last, both shipped sets at 13,230 discs
 # run on to 70 % below the peak.
 sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3mm 0.498mm"
@@ -37,6 +38,8 @@ sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3m
       "jiang_bond_tensile_1000MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=1000MPa"
       "jiang_bond_tensile_2000MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=2000MPa"
       "jiang_bond_tensile_1000MPa_unbonded_0_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=1000MPa --set contact_law.unbonded_fraction=0"
+      "jiang_bond_tensile_1000MPa_unbonded_0.45_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=1000MPa --set contact_law.unbonded_fraction=0.45"
+      "jiang_bond_tensile_2000MPa_unbonded_0.45_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=2000MPa --set contact_law.unbonded_fraction=0.45"
       "jiang_bond_tensile_1000MPa_shear_200MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=1000MPa --set contact_law.shear_strength=200MPa"
       "parallel_bond_calibrated_3308 parallel_bond 0.3mm 0.498mm --set contact_law.tensile_strength=50MPa --set contact_law.shear_strength=363.1MPa --set contact_law.modulus=78.23GPa --set contact_law.bond_modulus=58.30GPa"
       "jiang_bond_peak_drop_0.7_13230 jiang_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7"
