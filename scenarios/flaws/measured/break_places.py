@@ -16,7 +16,8 @@ places move by well under a disc). OUT_FOLDER/bands.csv gets one row per run and
 share of the band's breaks and the share of those under a tensile normal force). The crack analysis
 (components/analysis/CRACKS.md) names a crack's origin "tip" only within 3 d of a tip, a zone that shrinks with
 the discs; OUT_FOLDER/crack_starts.csv gives each run's macro-cracks by their start point's distance from the
-nearest flaw outline in flaw lengths L, a physical measure. stdout: both as mean ± sd over the runs.
+nearest flaw outline in flaw lengths L, a physical measure, with the run's coalescence category and first
+crack type. stdout: both as mean ± sd over the runs.
 """
 import csv
 import json
@@ -104,6 +105,8 @@ def analyse(folder):
         "particles": len(pos),
         "peak_MPa": float(report["peak_stress"]) / 1e6,
         "coalescence_MPa": float(report["coalescence_stress"]) / 1e6 if report.get("coalescence_stress") is not None else float("nan"),
+        "coalescence_category": report.get("coalescence_category") or "none",
+        "first_crack_type": report.get("first_crack_type") or "none",
         "macro_cracks": len(cracks),
         "named_tip": int(np.sum(cracks["origin"] == "tip")),
         "named_face": int(np.sum(cracks["origin"] == "face")),

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The double flaw at 60° (scenarios/flaws/double_flaw.yaml), seeds 1–5: jiang_bond at 827, 3,308 and 13,230
-# discs, parallel_bond at 3,308, variants of jiang_bond at 3,308 and both laws at 13,230 run past the peak, then break_places.py on each set. Two runs
+# discs, parallel_bond at 3,308 (its shipped and its calibrated set), variants of the jiang_bond set at 3,308 (one
+# or two changes each, the strip's tensile strength among them) and both laws at 13,230 run past the peak, then
+# break_places.py on each set. Two runs
 # at once, one thread each; 21 minutes on the project's 2-core machine with the specimens in the cache
 # (building the 13,230-disc one takes about 4 more).
 # Usage: scenarios/flaws/measured/double_flaw_60_places/run_places.sh [ROCKDEM] [WORK_FOLDER]
@@ -10,7 +12,7 @@ root=$(cd "$here/../../../.." && pwd)
 rockdem=${1:-$root/build/rockdem}
 work=${2:-$(mktemp -d)}
 [ -x "$rockdem" ] || { echo "$0: $rockdem is not an executable" >&2; exit 2; }
-# name, law, r_min, r_max, and any further --set of the set (the last ten: experiments on the shipped jiang_bond
+# name, law, r_min, r_max, and any further --set of the set (sets 5–14: experiments on the shipped jiang_bond
 # set, not calibrated sets, each admissible: no unbonded pairs; a strength scatter of 5 % instead of 20 %; the
 # residual friction 0.5 instead of 1; the residual rolling limit of a point contact (ζ 1) instead of a flat one (3);
 # the moment strength at a third of its bound (the elastic strip's first-yield moment, as the parallel bond's);

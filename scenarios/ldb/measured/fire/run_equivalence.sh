@@ -36,7 +36,11 @@ for seed in $seeds; do
     "$rockdem" run "$root/scenarios/ldb/specimen.yaml" --out "$d" --quiet --threads "${THREADS:-1}" --set seed=$seed \
       --set vars.r_min=$r_min --set vars.r_max=$r_max "${settings[@]}"
     seconds=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
-    steps() { sed -nE "s/^phase $1: ended after ([0-9]+) steps \\(([^)]*)\\).*/\\1,\\2/p" "$d/log.txt" | sed 's/,equilibrium$/,yes/; s/,max_steps.*$/,no/'; }
+    steps() {  # "steps,reached" of a phase, or "NA,NA" when the log has no line for it (the columns stay aligned)
+      local r
+      r=$(sed -nE "s/^phase $1: ended after ([0-9]+) steps \\(([^)]*)\\).*/\\1,\\2/p" "$d/log.txt" | sed 's/,equilibrium$/,yes/; s/,max_steps.*$/,no/')
+      echo "${r:-NA,NA}"
+    }
     "$rockdem" run "$root/scenarios/ldb/uniaxial.yaml" --out "$d.uniaxial" --quiet --threads "${THREADS:-1}" \
       --set "specimen={packer: load, file: $d/specimen.h5}"
     /usr/bin/python3 - "$d" "$r_min" "$seed" "$m" "$(steps pack)" "$(steps install)" "$seconds" "$(steps floaters)" >> "$out" <<'PY'
