@@ -3,7 +3,7 @@
 # discs, parallel_bond at 3,308 (its shipped and its calibrated set), variants of the jiang_bond set at 3,308 (one
 # or two changes each, the strip's tensile strength among them) and both laws at 13,230 run past the peak, then
 # break_places.py on each set. Two runs
-# at once, one thread each; 21 minutes on the project's 2-core machine with the specimens in the cache
+# at once, one thread each; 42 minutes on the project's 2-core machine with the specimens in the cache
 # (building the 13,230-disc one takes about 4 more).
 # Usage: scenarios/flaws/measured/double_flaw_60_places/run_places.sh [ROCKDEM] [WORK_FOLDER]
 set -euo pipefail
@@ -21,7 +21,8 @@ work=${2:-$(mktemp -d)}
 # and the five runs are one); the strip's tensile strength
 # raised to 600, 800, 1,000 and 2,000 MPa (1,000 MPa also with no unbonded pairs and with the shear peak at 200 MPa,
 # 1,000 and 2,000 MPa with 45 % of the pairs unbonded);
-# the parallel bond's calibrated set (scenarios/ldb/measured/calibrate_parallel_bond/, rounded); last, both shipped sets at 13,230 discs
+# the parallel bond's calibrated set (scenarios/ldb/measured/calibrate_parallel_bond/, rounded); the 2,000 MPa
+# strip at 13,230 discs, with the scenario's stop and run on; last, both shipped sets at 13,230 discs
 # run on to 70 % below the peak.
 sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3mm 0.498mm"
       "parallel_bond_3308 parallel_bond 0.3mm 0.498mm" "jiang_bond_13230 jiang_bond 0.15mm 0.249mm"
@@ -44,6 +45,8 @@ sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3m
       "jiang_bond_tensile_2000MPa_unbonded_0.45_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=2000MPa --set contact_law.unbonded_fraction=0.45"
       "jiang_bond_tensile_1000MPa_shear_200MPa_3308 jiang_bond 0.3mm 0.498mm --set contact_law.tensile_strength=1000MPa --set contact_law.shear_strength=200MPa"
       "parallel_bond_calibrated_3308 parallel_bond 0.3mm 0.498mm --set contact_law.tensile_strength=50MPa --set contact_law.shear_strength=363.1MPa --set contact_law.modulus=78.23GPa --set contact_law.bond_modulus=58.30GPa"
+      "jiang_bond_tensile_2000MPa_13230 jiang_bond 0.15mm 0.249mm --set contact_law.tensile_strength=2000MPa"
+      "jiang_bond_tensile_2000MPa_peak_drop_0.7_13230 jiang_bond 0.15mm 0.249mm --set contact_law.tensile_strength=2000MPa --set phases.1.stop.peak_drop=0.7"
       "jiang_bond_peak_drop_0.7_13230 jiang_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7"
       "parallel_bond_peak_drop_0.7_13230 parallel_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7")
 jobs=()
