@@ -1,6 +1,7 @@
 #include "framework/contact_chunks.hpp"
 
 #include <algorithm>
+#include <thread>
 
 namespace rockdem {
 
@@ -10,6 +11,21 @@ void ContactChunks::prepare(const PairList& pairs, size_t particles, int threads
   else if (passes_ >= rebalance_steps)
     rebalance(pairs, particles);
   ++passes_;
+  ++pass_;
+}
+
+// Spins, as OpenMP's own barrier does, then yields, so that a thread waiting for a descheduled one (more threads
+// than free cores) gives its core up.
+void ContactChunks::await(const Flag& f) const {
+  for (int spins = 0; f.pass.load(std::memory_order_acquire) != pass_; ++spins) {
+    if (spins < 1 << 14) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
 }
 
 namespace {
@@ -45,6 +61,7 @@ void ContactChunks::plan_equal_counts(const PairList& pairs, size_t particles, i
   pairs_ = pairs.size();
   start_.assign(size_t(threads) + 1, 0);
   for (int t = 0; t <= threads; ++t) start_[size_t(t)] = pairs.size() * size_t(t) / size_t(threads);
+  flags_ = std::make_unique<Flag[]>(size_t(threads) + 1);
   slots_.resize(size_t(threads));
   events_.resize(size_t(threads));
   assign_owners(pairs, particles);
@@ -92,10 +109,19 @@ void ContactChunks::assign_owners(const PairList& pairs, size_t particles) {
   particle_bounds_.front() = 0;
   for (size_t t = 1; t < size_t(threads_); ++t)
     particle_bounds_[t] = std::max(particle_bounds_[t - 1], start_[t] < pairs.size() ? size_t(pairs.first[start_[t]]) : particles);
+  shared_.assign(size_t(threads_), {});
+  for (size_t t = 1; t < size_t(threads_); ++t)
+    for (size_t c = start_[t]; c < start_[t + 1]; ++c)
+      if (owner_[pairs.first[c]] != t || owner_[pairs.second[c]] != t) shared_[t].push_back(uint32_t(c));
   ++owners_version_;
-  owned_.assign(size_t(threads_), {});
-  untouched_.clear();
-  for (uint32_t i = 0; i < uint32_t(particles); ++i) (owner_[i] == 255 ? untouched_ : owned_[owner_[i]]).push_back(i);
+  zeroed_.assign(size_t(threads_), {});
+  for (uint32_t i = 0; i < uint32_t(particles);) {
+    const uint8_t t = owner_[i] == 255 ? 0 : owner_[i];
+    uint32_t end = i + 1;
+    while (end < particles && (owner_[end] == 255 ? 0 : owner_[end]) == t) ++end;
+    zeroed_[t].push_back({i, end});
+    i = end;
+  }
 }
 
 }  // namespace rockdem

@@ -7,8 +7,10 @@
 // whatever the thread count and wherever the chunks are cut. The owners also split the wall contacts (each
 // thread those of its particles, after the slots are added) and the integration (contiguous ranges cut where
 // the chunks begin), so that a thread mostly reads and writes what its own core's cache holds.
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "framework/contact_model.hpp"
@@ -39,11 +41,18 @@ class ContactChunks {
   size_t begin(int t) const { return start_[size_t(t)]; }
   size_t end(int t) const { return start_[size_t(t) + 1]; }
   const uint8_t* owners() const { return owner_.data(); }
-  // The particles chunk t owns, and those no chunk touches: each thread zeroes its own particles' forces
-  // before its pass (no other thread writes them), the first thread also those of the untouched ones.
-  const std::vector<uint32_t>& owned(int t) const { return owned_[size_t(t)]; }
-  const std::vector<uint32_t>& untouched() const { return untouched_; }
+  // The particles whose forces thread t zeroes before its pass, as runs of consecutive indices: those its chunk
+  // owns (no other thread writes them), for the first thread also those no chunk touches. Runs, not a list:
+  // zeroed one by one through a list, they took 5 µs of a granular step's 170 at two threads (2026-12-24).
+  struct Run {
+    uint32_t begin, end;
+  };
+  const std::vector<Run>& zeroed(int t) const { return zeroed_[size_t(t)]; }
   std::vector<Slot>& slots(int t) { return slots_[size_t(t)]; }
+  // Chunk t's contacts with a particle that a lower chunk owns, ascending: the pass runs the serial loop's body
+  // between them and takes them out of line, so that the loop is the serial one (with the owner test on every
+  // contact the threaded pass took 1.16 × the serial pass's time at one thread, granular bench, 2026-12-24).
+  const std::vector<uint32_t>& shared(int t) const { return shared_[size_t(t)]; }
   std::vector<BondEvent>& events(int t) { return events_[size_t(t)]; }
   // The particles each thread integrates after the pass: contiguous ranges [bounds[t], bounds[t + 1]) cut
   // where chunk t's first particle begins (the pairs are sorted by their first particle), so that a thread
@@ -55,6 +64,17 @@ class ContactChunks {
   // Each thread adds the time its chunk took, from inside the pass (one slot per thread: no race).
   void add_seconds(int t, double s) { seconds_[size_t(t)] += s; }
 
+  // Hand-offs between the threads of one pass, in place of barriers of the whole team (each barrier of two
+  // threads cost about 5 µs here, 3 % of a granular step at two threads, 2026-12-24): chunk t announces that its
+  // contacts and slots are done; the first thread waits for every higher chunk, adds the slots and announces
+  // that; a thread whose particles may receive slots waits for that before its wall contacts.
+  void announce_chunk(int t) { flags_[size_t(t)].pass.store(pass_, std::memory_order_release); }
+  void await_chunks() const {
+    for (int t = 1; t < threads_; ++t) await(flags_[size_t(t)]);
+  }
+  void announce_slots() { flags_[size_t(threads_)].pass.store(pass_, std::memory_order_release); }
+  void await_slots() const { await(flags_[size_t(threads_)]); }
+
   // Contacts do not cost the same (a bond under load, a residual contact, a pair within the skin that does not
   // touch), and where the costly ones lie changes as a specimen breaks: equal counts leave one thread waiting.
   static constexpr int rebalance_steps = 64;
@@ -64,17 +84,24 @@ class ContactChunks {
   void rebalance(const PairList& pairs, size_t particles);
   void assign_owners(const PairList& pairs, size_t particles);
 
+  struct alignas(64) Flag {  // a line of its own: the other threads spin on it
+    std::atomic<uint64_t> pass{0};
+  };
+  void await(const Flag& f) const;
+
   int threads_ = 0;
+  uint64_t pass_ = 0;              // the passes prepared so far: what the flags announce
+  std::unique_ptr<Flag[]> flags_;  // one per chunk, then the slots'
   size_t pairs_ = 0;
   int passes_ = 0;                 // passes since the bounds were last set
   std::vector<size_t> start_;      // chunk t is [start_[t], start_[t + 1])
   std::vector<uint8_t> owner_;     // per particle: the lowest chunk that touches it
   std::vector<size_t> particle_bounds_;
   uint64_t owners_version_ = 0;
-  std::vector<std::vector<uint32_t>> owned_;
-  std::vector<uint32_t> untouched_;
+  std::vector<std::vector<Run>> zeroed_;
   std::vector<double> seconds_;    // per chunk: time taken since the bounds were last set
   std::vector<std::vector<Slot>> slots_;
+  std::vector<std::vector<uint32_t>> shared_;
   std::vector<std::vector<BondEvent>> events_;
 };
 

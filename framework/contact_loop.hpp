@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <omp.h>
+
 #include "framework/config.hpp"
 #include "framework/contact_chunks.hpp"
 #include "framework/contact_geometry.hpp"
@@ -112,11 +114,35 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
   }
 
+  // Contacts [from, to) of a threaded chunk between its shared contacts, each of whose particles the chunk writes
+  // directly: the serial pass's loop. The serial pass keeps its own copy: calling this one instead made the
+  // granular bench 3 % slower at one thread (0.0295 against 0.0286 µs per particle-step, 2026-12-24).
+  [[gnu::noinline, gnu::aligned(64)]] void own_contacts(Particles& p, double dt, size_t from, size_t to, std::vector<BondEvent>& events) {
+    const uint32_t* fi = pairs_.first.data();
+    const uint32_t* fj = pairs_.second.data();
+    State* st = state_.data();
+    Vec2* force = p.force.data();
+    double* torque = p.torque.data();
+    // A local copy: the compiler can keep the parameters in registers, as nothing written here aliases them.
+    const typename Law::Params base = pp_;
+    const bool grouped = !pair_rules_.empty();
+    for (size_t c = from; c < to; ++c) {
+      const uint32_t i = fi[c], j = fj[c];
+      Vec2 fj_vec;
+      double ti, tj;
+      if (!evaluate(p, i, j, st[c], grouped ? params_of(c) : base, dt, events, fj_vec, ti, tj)) continue;
+      force[j] += fj_vec;
+      force[i] -= fj_vec;
+      torque[i] += ti;
+      torque[j] += tj;
+    }
+  }
+
   // One contact: false when the pair does not interact; otherwise the force on j and the torques on i and j. A
   // bond break is appended to `events`. The pair's geometry is forced inline and a pair that neither touches nor
   // acts apart costs no square root (granular bench, one thread: 0.041 → 0.028 µs per particle-step,
   // scenarios/bench/compare_builds.sh, 2026-12-18). Inside OpenMP's outlined body this layout was the slower one
-  // (7.0 against 5.4 ns per contact-step at two threads), hence the threaded pass's chunk in a function of its own.
+  // (7.0 against 5.4 ns per contact-step at two threads), hence own_contacts, a function of its own.
   static bool evaluate(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, double dt,
                        std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
     const detail::PairSeparation sep = detail::particle_pair_separation(p, i, j);
@@ -153,16 +179,40 @@ class ContactForces final : public ContactModel, public ContactProbe {
     if (wall_lists_version_ != chunks_.owners_version() || wall_listed_ != wall_pairs_.size()) list_walls_by_owner(threads);
 #pragma omp parallel num_threads(threads)
     {
+      // The slots are the higher chunks' shares for particles a lower chunk owns, added by the first thread (at
+      // two threads the only owner of such particles). Both steps out of line: inlined, they cost the contact
+      // loop its registers (bonded bench, two threads, 0.0258 → 0.0316 µs per particle-step). What balances
+      // the chunks is each thread's own work, waits left out: its chunk, its wall contacts, and for the first
+      // thread the slots.
+      if (omp_get_num_threads() == threads) {
+        using clock = std::chrono::steady_clock;
+        const int t = omp_get_thread_num();
+        const auto started = clock::now();
+        run_chunk(p, dt, t);
+        chunks_.announce_chunk(t);
+        auto work = clock::now() - started;
+        if (t == 0) {
+          chunks_.await_chunks();
+          const auto slots_started = clock::now();
+          add_slots(p, threads);
+          chunks_.announce_slots();
+          work += clock::now() - slots_started;
+        } else if (t + 1 < threads) {
+          chunks_.await_slots();
+        }
+        const auto walls_started = clock::now();
+        add_walls_of(scene, t);
+        work += clock::now() - walls_started;
+        chunks_.add_seconds(t, std::chrono::duration<double>(work).count());
+      } else {  // a smaller team than asked for (a thread limit): it shares the chunks out, with barriers
 #pragma omp for schedule(static, 1)
-      for (int t = 0; t < threads; ++t) run_chunk(p, dt, t);
-      // The slots are the higher chunks' shares for particles a lower chunk owns (at two threads, the first: the
-      // master's cache). Both steps out of line: inlined, they cost the contact loop its registers (bonded bench,
-      // two threads, 0.0258 → 0.0316 µs per particle-step).
+        for (int t = 0; t < threads; ++t) run_chunk(p, dt, t);
 #pragma omp master
-      add_slots(p, threads);
+        add_slots(p, threads);
 #pragma omp barrier
-#pragma omp for schedule(static, 1)
-      for (int t = 0; t < threads; ++t) add_walls_of(scene, t);
+#pragma omp for schedule(static, 1) nowait
+        for (int t = 0; t < threads; ++t) add_walls_of(scene, t);
+      }
     }
     for (auto& w : scene.walls) w.force.setZero(), w.normal_stiffness = 0, w.contacts = 0;
     for (size_t c = 0; c < wall_pairs_.size(); ++c) {
@@ -175,42 +225,43 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
   }
 
-  // Chunk t of the threaded pass, out of OpenMP's outlined body so that it compiles as the serial loop does.
-  [[gnu::noinline, gnu::aligned(64)]] void run_chunk(Particles& p, double dt, int t) {
-    const uint32_t* fi = pairs_.first.data();
-    const uint32_t* fj = pairs_.second.data();
-    State* st = state_.data();
-    Vec2* force = p.force.data();
-    double* torque = p.torque.data();
-    const uint8_t* owner = chunks_.owners();
-    const typename Law::Params base = pp_;
-    const bool grouped = !pair_rules_.empty();
-    const auto started = std::chrono::steady_clock::now();
-    for (const uint32_t k : chunks_.owned(t)) force[k].setZero(), torque[k] = 0;
-    if (t == 0)
-      for (const uint32_t k : chunks_.untouched()) force[k].setZero(), torque[k] = 0;
-    std::vector<ContactChunks::Slot>& slots = chunks_.slots(t);
-    std::vector<BondEvent>& chunk_events = chunks_.events(t);
-    slots.clear();
-    for (size_t c = chunks_.begin(t); c < chunks_.end(t); ++c) {
-      const uint32_t i = fi[c], j = fj[c];
-      Vec2 fj_vec;
-      double ti, tj;
-      if (!evaluate(p, i, j, st[c], grouped ? params_of(c) : base, dt, chunk_events, fj_vec, ti, tj)) continue;
-      if (owner[j] == t) {
-        force[j] += fj_vec;
-        torque[j] += tj;
-      } else {
-        slots.push_back({j, fj_vec, tj});
-      }
-      if (owner[i] == t) {
-        force[i] -= fj_vec;
-        torque[i] += ti;
-      } else {
-        slots.push_back({i, -fj_vec, ti});
-      }
+  // Chunk t of the threaded pass: the contacts between two of the chunk's own particles run the serial pass's
+  // loop, the few shared with a lower chunk (ContactChunks::shared) go out of line, in contact order.
+  [[gnu::noinline]] void run_chunk(Particles& p, double dt, int t) {
+    for (const ContactChunks::Run r : chunks_.zeroed(t)) {
+      std::fill(p.force.begin() + r.begin, p.force.begin() + r.end, Vec2::Zero());
+      std::fill(p.torque.begin() + r.begin, p.torque.begin() + r.end, 0.0);
     }
-    chunks_.add_seconds(t, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    chunks_.slots(t).clear();
+    size_t c = chunks_.begin(t);
+    for (const uint32_t shared : chunks_.shared(t)) {
+      own_contacts(p, dt, c, shared, chunks_.events(t));
+      shared_contact(p, dt, shared, t);
+      c = size_t(shared) + 1;
+    }
+    own_contacts(p, dt, c, chunks_.end(t), chunks_.events(t));
+  }
+
+  // A contact of chunk t with a particle a lower chunk owns: that particle's share waits in a slot.
+  [[gnu::noinline]] void shared_contact(Particles& p, double dt, size_t c, int t) {
+    const uint32_t i = pairs_.first[c], j = pairs_.second[c];
+    Vec2 fj_vec;
+    double ti, tj;
+    if (!evaluate(p, i, j, state_[c], params_of(c), dt, chunks_.events(t), fj_vec, ti, tj)) return;
+    const uint8_t* owner = chunks_.owners();
+    std::vector<ContactChunks::Slot>& slots = chunks_.slots(t);
+    if (owner[j] == t) {
+      p.force[j] += fj_vec;
+      p.torque[j] += tj;
+    } else {
+      slots.push_back({j, fj_vec, tj});
+    }
+    if (owner[i] == t) {
+      p.force[i] -= fj_vec;
+      p.torque[i] += ti;
+    } else {
+      slots.push_back({i, -fj_vec, ti});
+    }
   }
 
   [[gnu::noinline]] void add_slots(Particles& p, int threads) {
