@@ -1,7 +1,6 @@
 #include "framework/contact_chunks.hpp"
 
 #include <algorithm>
-#include <thread>
 
 namespace rockdem {
 
@@ -11,21 +10,6 @@ void ContactChunks::prepare(const PairList& pairs, size_t particles, int threads
   else if (passes_ >= rebalance_steps)
     rebalance(pairs, particles);
   ++passes_;
-  ++pass_;
-}
-
-// Spins, as OpenMP's own barrier does, then yields, so that a thread waiting for a descheduled one (more threads
-// than free cores) gives its core up.
-void ContactChunks::await(const Flag& f) const {
-  for (int spins = 0; f.pass.load(std::memory_order_acquire) != pass_; ++spins) {
-    if (spins < 1 << 14) {
-#if defined(__x86_64__) || defined(__i386__)
-      __builtin_ia32_pause();
-#endif
-    } else {
-      std::this_thread::yield();
-    }
-  }
 }
 
 namespace {
@@ -61,7 +45,6 @@ void ContactChunks::plan_equal_counts(const PairList& pairs, size_t particles, i
   pairs_ = pairs.size();
   start_.assign(size_t(threads) + 1, 0);
   for (int t = 0; t <= threads; ++t) start_[size_t(t)] = pairs.size() * size_t(t) / size_t(threads);
-  flags_ = std::make_unique<Flag[]>(size_t(threads) + 1);
   slots_.resize(size_t(threads));
   events_.resize(size_t(threads));
   assign_owners(pairs, particles);

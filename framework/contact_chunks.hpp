@@ -7,10 +7,8 @@
 // whatever the thread count and wherever the chunks are cut. The owners also split the wall contacts (each
 // thread those of its particles, after the slots are added) and the integration (contiguous ranges cut where
 // the chunks begin), so that a thread mostly reads and writes what its own core's cache holds.
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "framework/contact_model.hpp"
@@ -64,17 +62,6 @@ class ContactChunks {
   // Each thread adds the time its chunk took, from inside the pass (one slot per thread: no race).
   void add_seconds(int t, double s) { seconds_[size_t(t)] += s; }
 
-  // Hand-offs between the threads of one pass, in place of barriers of the whole team (each barrier of two
-  // threads cost about 5 µs here, 3 % of a granular step at two threads, 2026-12-24): chunk t announces that its
-  // contacts and slots are done; the first thread waits for every higher chunk, adds the slots and announces
-  // that; a thread whose particles may receive slots waits for that before its wall contacts.
-  void announce_chunk(int t) { flags_[size_t(t)].pass.store(pass_, std::memory_order_release); }
-  void await_chunks() const {
-    for (int t = 1; t < threads_; ++t) await(flags_[size_t(t)]);
-  }
-  void announce_slots() { flags_[size_t(threads_)].pass.store(pass_, std::memory_order_release); }
-  void await_slots() const { await(flags_[size_t(threads_)]); }
-
   // Contacts do not cost the same (a bond under load, a residual contact, a pair within the skin that does not
   // touch), and where the costly ones lie changes as a specimen breaks: equal counts leave one thread waiting.
   static constexpr int rebalance_steps = 64;
@@ -84,14 +71,7 @@ class ContactChunks {
   void rebalance(const PairList& pairs, size_t particles);
   void assign_owners(const PairList& pairs, size_t particles);
 
-  struct alignas(64) Flag {  // a line of its own: the other threads spin on it
-    std::atomic<uint64_t> pass{0};
-  };
-  void await(const Flag& f) const;
-
   int threads_ = 0;
-  uint64_t pass_ = 0;              // the passes prepared so far: what the flags announce
-  std::unique_ptr<Flag[]> flags_;  // one per chunk, then the slots'
   size_t pairs_ = 0;
   int passes_ = 0;                 // passes since the bounds were last set
   std::vector<size_t> start_;      // chunk t is [start_[t], start_[t + 1])

@@ -180,25 +180,26 @@ class ContactForces final : public ContactModel, public ContactProbe {
 #pragma omp parallel num_threads(threads)
     {
       // The slots are the higher chunks' shares for particles a lower chunk owns, added by the first thread (at
-      // two threads the only owner of such particles). Both steps out of line: inlined, they cost the contact
-      // loop its registers (bonded bench, two threads, 0.0258 → 0.0316 µs per particle-step). What balances
-      // the chunks is each thread's own work, waits left out: its chunk, its wall contacts, and for the first
-      // thread the slots.
+      // two threads the only owner of such particles) while the others add their wall contacts. Both steps out
+      // of line: inlined, they cost the contact loop its registers (bonded bench, two threads, 0.0258 → 0.0316
+      // µs per particle-step). What balances the chunks is each thread's own work, waits left out: its chunk,
+      // its wall contacts, and for the first thread the slots. One barrier at two threads (there were three):
+      // hand-offs by flags instead ran no faster, and with two runs of two threads on two cores, spinning or
+      // sleeping on a flag made the pass 2-8 times slower than with OpenMP's barriers (2026-12-24).
       if (omp_get_num_threads() == threads) {
         using clock = std::chrono::steady_clock;
         const int t = omp_get_thread_num();
         const auto started = clock::now();
         run_chunk(p, dt, t);
-        chunks_.announce_chunk(t);
         auto work = clock::now() - started;
+#pragma omp barrier
         if (t == 0) {
-          chunks_.await_chunks();
           const auto slots_started = clock::now();
           add_slots(p, threads);
-          chunks_.announce_slots();
           work += clock::now() - slots_started;
-        } else if (t + 1 < threads) {
-          chunks_.await_slots();
+        }
+        if (threads > 2) {  // the slots can reach any owner but the last: each waits for them before its walls
+#pragma omp barrier
         }
         const auto walls_started = clock::now();
         add_walls_of(scene, t);
