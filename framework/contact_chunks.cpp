@@ -96,6 +96,7 @@ void ContactChunks::assign_owners(const PairList& pairs, size_t particles) {
   for (size_t t = 1; t < size_t(threads_); ++t)
     for (size_t c = start_[t]; c < start_[t + 1]; ++c)
       if (owner_[pairs.first[c]] != t || owner_[pairs.second[c]] != t) shared_[t].push_back(uint32_t(c));
+  for (std::vector<uint32_t>& s : shared_) s.push_back(UINT32_MAX);
   ++owners_version_;
   zeroed_.assign(size_t(threads_), {});
   for (uint32_t i = 0; i < uint32_t(particles);) {

@@ -47,9 +47,8 @@ class ContactChunks {
   };
   const std::vector<Run>& zeroed(int t) const { return zeroed_[size_t(t)]; }
   std::vector<Slot>& slots(int t) { return slots_[size_t(t)]; }
-  // Chunk t's contacts with a particle that a lower chunk owns, ascending: the pass runs the serial loop's body
-  // between them and takes them out of line, so that the loop is the serial one (with the owner test on every
-  // contact the threaded pass took 1.16 × the serial pass's time at one thread, granular bench, 2026-12-24).
+  // Chunk t's contacts with a particle that a lower chunk owns, ascending, then UINT32_MAX: the only ones whose
+  // forces the pass does not write directly.
   const std::vector<uint32_t>& shared(int t) const { return shared_[size_t(t)]; }
   std::vector<BondEvent>& events(int t) { return events_[size_t(t)]; }
   // The particles each thread integrates after the pass: contiguous ranges [bounds[t], bounds[t + 1]) cut

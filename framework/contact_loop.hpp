@@ -114,35 +114,11 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
   }
 
-  // Contacts [from, to) of a threaded chunk between its shared contacts, each of whose particles the chunk writes
-  // directly: the serial pass's loop. The serial pass keeps its own copy: calling this one instead made the
-  // granular bench 3 % slower at one thread (0.0295 against 0.0286 µs per particle-step, 2026-12-24).
-  [[gnu::noinline, gnu::aligned(64)]] void own_contacts(Particles& p, double dt, size_t from, size_t to, std::vector<BondEvent>& events) {
-    const uint32_t* fi = pairs_.first.data();
-    const uint32_t* fj = pairs_.second.data();
-    State* st = state_.data();
-    Vec2* force = p.force.data();
-    double* torque = p.torque.data();
-    // A local copy: the compiler can keep the parameters in registers, as nothing written here aliases them.
-    const typename Law::Params base = pp_;
-    const bool grouped = !pair_rules_.empty();
-    for (size_t c = from; c < to; ++c) {
-      const uint32_t i = fi[c], j = fj[c];
-      Vec2 fj_vec;
-      double ti, tj;
-      if (!evaluate(p, i, j, st[c], grouped ? params_of(c) : base, dt, events, fj_vec, ti, tj)) continue;
-      force[j] += fj_vec;
-      force[i] -= fj_vec;
-      torque[i] += ti;
-      torque[j] += tj;
-    }
-  }
-
   // One contact: false when the pair does not interact; otherwise the force on j and the torques on i and j. A
   // bond break is appended to `events`. The pair's geometry is forced inline and a pair that neither touches nor
   // acts apart costs no square root (granular bench, one thread: 0.041 → 0.028 µs per particle-step,
   // scenarios/bench/compare_builds.sh, 2026-12-18). Inside OpenMP's outlined body this layout was the slower one
-  // (7.0 against 5.4 ns per contact-step at two threads), hence own_contacts, a function of its own.
+  // (7.0 against 5.4 ns per contact-step at two threads), hence the threaded pass's chunk in a function of its own.
   static bool evaluate(const Particles& p, uint32_t i, uint32_t j, State& st, const typename Law::Params& pp, double dt,
                        std::vector<BondEvent>& events, Vec2& fj_vec, double& ti, double& tj) {
     const detail::PairSeparation sep = detail::particle_pair_separation(p, i, j);
@@ -226,29 +202,46 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
   }
 
-  // Chunk t of the threaded pass: the contacts between two of the chunk's own particles run the serial pass's
-  // loop, the few shared with a lower chunk (ContactChunks::shared) go out of line, in contact order.
-  [[gnu::noinline]] void run_chunk(Particles& p, double dt, int t) {
+  // Chunk t of the threaded pass: the serial pass's loop, but a contact with a particle that a lower chunk owns
+  // (ContactChunks::shared, a few hundred of the granular bench's 25,000 at two threads) leaves that share in a
+  // slot, out of line. The slots' test on every contact instead took 1.16 × the serial pass's time at one
+  // thread (granular bench, 2026-12-24); the loop stays the second and last call of `evaluate`: a third made
+  // GCC stop inlining it, and contact_bond ran 25 % slower at one thread.
+  [[gnu::noinline, gnu::aligned(64)]] void run_chunk(Particles& p, double dt, int t) {
     for (const ContactChunks::Run r : chunks_.zeroed(t)) {
       std::fill(p.force.begin() + r.begin, p.force.begin() + r.end, Vec2::Zero());
       std::fill(p.torque.begin() + r.begin, p.torque.begin() + r.end, 0.0);
     }
     chunks_.slots(t).clear();
-    size_t c = chunks_.begin(t);
-    for (const uint32_t shared : chunks_.shared(t)) {
-      own_contacts(p, dt, c, shared, chunks_.events(t));
-      shared_contact(p, dt, shared, t);
-      c = size_t(shared) + 1;
+    const uint32_t* fi = pairs_.first.data();
+    const uint32_t* fj = pairs_.second.data();
+    State* st = state_.data();
+    Vec2* force = p.force.data();
+    double* torque = p.torque.data();
+    const uint32_t* next_shared = chunks_.shared(t).data();  // ascending, then a sentinel past every contact
+    std::vector<BondEvent>& chunk_events = chunks_.events(t);
+    const typename Law::Params base = pp_;
+    const bool grouped = !pair_rules_.empty();
+    for (size_t c = chunks_.begin(t); c < chunks_.end(t); ++c) {
+      const uint32_t i = fi[c], j = fj[c];
+      const bool shared = c == *next_shared;
+      next_shared += shared;
+      Vec2 fj_vec;
+      double ti, tj;
+      if (!evaluate(p, i, j, st[c], grouped ? params_of(c) : base, dt, chunk_events, fj_vec, ti, tj)) continue;
+      if (!shared) [[likely]] {
+        force[j] += fj_vec;
+        force[i] -= fj_vec;
+        torque[i] += ti;
+        torque[j] += tj;
+      } else {
+        share(p, t, i, j, fj_vec, ti, tj);
+      }
     }
-    own_contacts(p, dt, c, chunks_.end(t), chunks_.events(t));
   }
 
-  // A contact of chunk t with a particle a lower chunk owns: that particle's share waits in a slot.
-  [[gnu::noinline]] void shared_contact(Particles& p, double dt, size_t c, int t) {
-    const uint32_t i = pairs_.first[c], j = pairs_.second[c];
-    Vec2 fj_vec;
-    double ti, tj;
-    if (!evaluate(p, i, j, state_[c], params_of(c), dt, chunks_.events(t), fj_vec, ti, tj)) return;
+  // A shared contact's force: written to the particle chunk t owns, left in a slot for the other.
+  [[gnu::noinline]] void share(Particles& p, int t, uint32_t i, uint32_t j, const Vec2& fj_vec, double ti, double tj) {
     const uint8_t* owner = chunks_.owners();
     std::vector<ContactChunks::Slot>& slots = chunks_.slots(t);
     if (owner[j] == t) {
