@@ -20,6 +20,7 @@
 #include "framework/contact_model.hpp"
 #include "framework/contact_store.hpp"
 #include "framework/neighbor.hpp"
+#include "framework/pair_rules.hpp"
 #include "framework/random.hpp"
 #include "framework/scene.hpp"
 
@@ -142,12 +143,10 @@ class ContactForces final : public ContactModel, public ContactProbe {
     tj = -k.rj * f.fs + f.moment;
   }
 
-  // One contiguous chunk of contacts per thread, each run like the serial pass; how the chunks are cut and why
-  // the result does not depend on it: framework/contact_chunks.hpp. Then each thread adds the wall contacts of
-  // the particles it owns, after the slots, so that every particle still sums its particle contacts in contact
-  // order and then its wall contacts in wall-pair order, as the serial pass does; the walls' own sums are
-  // added afterwards in wall-pair order. Done by one thread, the wall contacts wrote to particles of the other
-  // thread's cache at every step.
+  // One contiguous chunk of contacts per thread, each run like the serial pass (how the chunks are cut and why
+  // the result does not depend on it: framework/contact_chunks.hpp). Then each thread adds the wall contacts of
+  // the particles it owns (one thread for all wrote to the other's cache), after the slots: every particle sums
+  // its contacts in pair order, then its walls', as the serial pass does; the walls' sums follow in pair order.
   void forces_parallel(Scene& scene, int threads) {
     Particles& p = scene.particles;
     const double dt = scene.dt;
@@ -155,13 +154,11 @@ class ContactForces final : public ContactModel, public ContactProbe {
     if (wall_lists_version_ != chunks_.owners_version() || wall_listed_ != wall_pairs_.size()) list_walls_by_owner(threads);
 #pragma omp parallel num_threads(threads)
     {
-      // The slots are the higher chunks' shares for particles a lower chunk owns, added by the first thread (at
-      // two threads the only owner of such particles) while the others add their wall contacts. Both steps out
-      // of line: inlined, they cost the contact loop its registers (bonded bench, two threads, 0.0258 → 0.0316
-      // µs per particle-step). What balances the chunks is each thread's own work, waits left out: its chunk,
-      // its wall contacts, and for the first thread the slots. One barrier at two threads (there were three):
-      // hand-offs by flags instead ran no faster, and with two runs of two threads on two cores, spinning or
-      // sleeping on a flag made the pass 2-8 times slower than with OpenMP's barriers (2026-12-24).
+      // The first thread adds the slots (the higher chunks' shares for particles a lower chunk owns; at two
+      // threads it owns them all) while the others add their wall contacts; out of line, as inlined they cost
+      // the contact loop its registers. The chunks balance each thread's own work, waits left out. One barrier
+      // at two threads (there were three); hand-offs by flags ran no faster alone, and 2-8 times slower than
+      // barriers with two runs of two threads on two cores (2026-12-24).
       if (omp_get_num_threads() == threads) {
         using clock = std::chrono::steady_clock;
         const int t = omp_get_thread_num();
@@ -202,11 +199,10 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
   }
 
-  // Chunk t of the threaded pass: the serial pass's loop, but a contact with a particle that a lower chunk owns
-  // (ContactChunks::shared, a few hundred of the granular bench's 25,000 at two threads) leaves that share in a
-  // slot, out of line. The slots' test on every contact instead took 1.16 × the serial pass's time at one
-  // thread (granular bench, 2026-12-24); the loop stays the second and last call of `evaluate`: a third made
-  // GCC stop inlining it, and contact_bond ran 25 % slower at one thread.
+  // Chunk t: the serial pass's loop, but a contact with a particle a lower chunk owns (ContactChunks::shared, a
+  // few hundred of 25,000 on the granular bench) leaves that share in a slot, out of line (the slot test on
+  // every contact took 1.16 × the serial time at one thread). The second and last call of `evaluate`: a third
+  // stopped GCC inlining it (contact_bond 25 % slower at one thread, 2026-12-24).
   [[gnu::noinline, gnu::aligned(64)]] void run_chunk(Particles& p, double dt, int t) {
     for (const ContactChunks::Run r : chunks_.zeroed(t)) {
       std::fill(p.force.begin() + r.begin, p.force.begin() + r.end, Vec2::Zero());
@@ -298,32 +294,12 @@ class ContactForces final : public ContactModel, public ContactProbe {
     wall_listed_ = wall_pairs_.size();
   }
 
-  // Parameters of particle–particle contact c: the law's, or a rule's (last wins): a group's when both
-  // particles are in it, a grain block's when both are in one grain, a closed flaw's when the line between the
-  // centres crosses it.
+  // Parameters of particle–particle contact c: the law's, or a rule's (framework/pair_rules.hpp).
   const typename Law::Params& params_of(size_t c) const {
     return pair_rules_.empty() ? pp_ : (pair_set_[c] ? param_sets_[pair_set_[c] - 1] : pp_);
   }
   void assign_pair_sets(const Scene& scene) const {
-    const Particles& p = scene.particles;
-    pair_set_.assign(pairs_.size(), 0);
-    std::vector<std::vector<const Flaw*>> flaws_of(pair_rules_.size());
-    for (size_t g = 0; g < pair_rules_.size(); ++g)
-      for (const Flaw& f : scene.flaws)
-        if (f.closed && std::find(pair_rules_[g].flaws.begin(), pair_rules_[g].flaws.end(), f.name) != pair_rules_[g].flaws.end())
-          flaws_of[g].push_back(&f);
-    for (size_t c = 0; c < pairs_.size(); ++c) {
-      const uint32_t i = pairs_.first[c], j = pairs_.second[c];
-      for (size_t g = 0; g < pair_rules_.size(); ++g) {
-        const PairRule& r = pair_rules_[g];
-        // Both discs in the same one of the rule's groups (not each in some group of the list: colour groups
-        // cover every disc, so that reading would take in every contact).
-        bool applies = (p.groups[i] & p.groups[j] & r.mask) != 0;
-        applies = applies || (r.same_grain && p.grain[i] >= 0 && p.grain[i] == p.grain[j]);
-        for (const Flaw* f : flaws_of[g]) applies = applies || f->crosses(p.pos[i], p.pos[j]);
-        if (applies) pair_set_[c] = uint8_t(g + 1);
-      }
-    }
+    pair_set_ = pair_parameter_sets(scene, pairs_, pair_rules_);
     pair_sets_version_ = scene.groups_version;
   }
 
@@ -399,36 +375,8 @@ class ContactForces final : public ContactModel, public ContactProbe {
   bool has_bonds() const override { return Law::has_bonds; }
 
   size_t install_bonds(const Scene& scene, const BondSelection& sel, Random& rng) override {
-    if constexpr (!Law::has_bonds) {
-      return 0;
-    } else {
-      const Particles& p = scene.particles;
-      size_t made = 0;
-      Random skip(sel.unbonded_seed);
-      for (size_t c = 0; c < pairs_.size(); ++c) {
-        const uint32_t i = pairs_.first[c], j = pairs_.second[c];
-        if (Law::status_of(state_[c]) == bonded) continue;
-        const double gap = (p.pos[j] - p.pos[i]).norm() - p.radius[i] - p.radius[j];
-        if (gap >= std::max(sel.gap, (sel.range - 1) * (p.radius[i] + p.radius[j]))) continue;
-        if (sel.groups && (!(p.groups[i] & sel.groups) || !(p.groups[j] & sel.groups))) continue;
-        if (sel.region) {
-          auto inside = [&](const Vec2& x) {
-            return x.x() >= sel.lo.x() && x.x() <= sel.hi.x() && x.y() >= sel.lo.y() && x.y() <= sel.hi.y();
-          };
-          if (!inside(p.pos[i]) || !inside(p.pos[j])) continue;
-        }
-        if (pp_.scatter.unbonded_fraction > 0 && skip.uniform() < pp_.scatter.unbonded_fraction) continue;
-        const double factor = pp_.scatter.draw(rng);  // draws nothing without scatter
-        // Nothing bonds across a flaw: a closed one is a surface of no cohesion, and discs either side of an
-        // open slot narrower than their diameters would otherwise bridge it. Tested after both draws, so that
-        // the other pairs draw what they would without the flaw.
-        if (std::any_of(scene.flaws.begin(), scene.flaws.end(), [&](const Flaw& f) { return f.crosses(p.pos[i], p.pos[j]); }))
-          continue;
-        Law::make_bond(state_[c], -gap, factor);
-        ++made;
-      }
-      return made;
-    }
+    if constexpr (!Law::has_bonds) return 0;
+    else return bond_pairs<Law>(scene, pairs_, state_, pp_, sel, rng);
   }
 
   BondCounts bond_counts() const override {
@@ -503,11 +451,6 @@ class ContactForces final : public ContactModel, public ContactProbe {
   std::vector<std::pair<std::vector<std::string>, typename Law::Params>> wall_overrides_;
   mutable std::vector<typename Law::Params> pw_of_wall_;  // a cache of wall_overrides_ by wall index
   std::vector<typename Law::Params> param_sets_;         // group overrides, in order
-  struct PairRule {
-    uint64_t mask;                    // both particles in the same one of these groups, or
-    std::vector<std::string> flaws;   // the pair lies across one of these closed flaws, or
-    bool same_grain = false;          // both particles in one Voronoi grain
-  };
   std::vector<PairRule> pair_rules_;
   mutable std::vector<uint8_t> pair_set_;                // per pair: 0 the law's, k the k-th rule's
   mutable uint64_t pair_sets_version_ = ~uint64_t(0);

@@ -11,6 +11,7 @@
 #include "framework/contact_geometry.hpp"
 #include "framework/contact_model.hpp"
 #include "framework/neighbor.hpp"
+#include "framework/random.hpp"
 #include "framework/scene.hpp"
 
 namespace rockdem {
@@ -205,6 +206,39 @@ ContactSums contact_sums(const Scene& scene, const PairList& pairs, const std::v
     out.strain_energy += Law::strain_energy(s, k, wall_params(wall_pairs.first[c]));
   }
   return out;
+}
+
+// Bonds the pairs that `sel` picks and are not bonded yet (the law's `make_bond` at the pair's overlap, scaled by
+// the scatter's draw); returns how many.
+template <class Law>
+size_t bond_pairs(const Scene& scene, const PairList& pairs, std::vector<typename Law::State>& state, const typename Law::Params& params,
+                  const BondSelection& sel, Random& rng) {
+  const Particles& p = scene.particles;
+  size_t made = 0;
+  Random skip(sel.unbonded_seed);
+  for (size_t c = 0; c < pairs.size(); ++c) {
+    const uint32_t i = pairs.first[c], j = pairs.second[c];
+    if (Law::status_of(state[c]) == bonded) continue;
+    const double gap = (p.pos[j] - p.pos[i]).norm() - p.radius[i] - p.radius[j];
+    if (gap >= std::max(sel.gap, (sel.range - 1) * (p.radius[i] + p.radius[j]))) continue;
+    if (sel.groups && (!(p.groups[i] & sel.groups) || !(p.groups[j] & sel.groups))) continue;
+    if (sel.region) {
+      auto inside = [&](const Vec2& x) {
+        return x.x() >= sel.lo.x() && x.x() <= sel.hi.x() && x.y() >= sel.lo.y() && x.y() <= sel.hi.y();
+      };
+      if (!inside(p.pos[i]) || !inside(p.pos[j])) continue;
+    }
+    if (params.scatter.unbonded_fraction > 0 && skip.uniform() < params.scatter.unbonded_fraction) continue;
+    const double factor = params.scatter.draw(rng);  // draws nothing without scatter
+    // Nothing bonds across a flaw: a closed one is a surface of no cohesion, and discs either side of an
+    // open slot narrower than their diameters would otherwise bridge it. Tested after both draws, so that
+    // the other pairs draw what they would without the flaw.
+    if (std::any_of(scene.flaws.begin(), scene.flaws.end(), [&](const Flaw& f) { return f.crosses(p.pos[i], p.pos[j]); }))
+      continue;
+    Law::make_bond(state[c], -gap, factor);
+    ++made;
+  }
+  return made;
 }
 
 }  // namespace rockdem
