@@ -1,6 +1,8 @@
 // One generic, table-driven test for every contact law: each file under tests/laws/ is a two-particle
 // contact test (the same format `rockdem contact` runs) plus an `expect:` block of closed-form results —
 // break mode, step and loads, and loads at given steps. Adding a law means adding files, not test code.
+#include <omp.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -139,7 +141,7 @@ YAML::Node harness_scenario(const YAML::Node& law_case, bool bonds, const std::s
 
 }  // namespace
 
-TEST_CASE("laws: every law of tests/laws gives the same state on 1 and 2 threads and through save and load", "[laws]") {
+TEST_CASE("laws: every law of tests/laws gives the same state on 1, 2 and 3 threads, in a team smaller than asked, and through save and load", "[laws]") {
   const std::string dir = std::string(ROCKDEM_TESTS_DIR) + "/laws";
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -169,9 +171,21 @@ TEST_CASE("laws: every law of tests/laws gives the same state on 1 and 2 threads
       const std::string out1 = test::temp_dir("harness_1_" + law), out2 = test::temp_dir("harness_2_" + law);
       const FinalState one = run(both, 1, out1);
       const FinalState two = run(both, 2, out2);
+      // Three threads: a range then takes slots from two chunks below it.
+      const FinalState three = run(both, 3, test::temp_dir("harness_3_" + law));
+      // Two threads asked for inside a parallel region, where the team is one thread: the pass's other path.
+      FinalState one_of_two;
+      omp_set_max_active_levels(1);
+#pragma omp parallel num_threads(2)
+      {
+#pragma omp master
+        one_of_two = run(both, 2, test::temp_dir("harness_team_" + law));
+      }
       INFO(file << ": " << one.pairs.size() / 2 << " contacts, " << one.events << " bond breaks");
       REQUIRE(one.pairs.size() / 2 > 1024);
       CHECK(one == two);
+      CHECK(one == three);
+      CHECK(one == one_of_two);
       // Saved after the first phase, loaded by another scenario, continued: the same as running on.
       YAML::Node resumed = harness_scenario(doc, false, "[" + second + "]");
       resumed["specimen"] = YAML::Load("{packer: load, reset_clock: false}");
