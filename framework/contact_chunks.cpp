@@ -5,7 +5,7 @@
 namespace rockdem {
 
 void ContactChunks::prepare(const PairList& pairs, size_t particles, int threads) {
-  if (threads_ != threads || deferred_to_.size() != particles || pairs_ != pairs.size())
+  if (threads_ != threads || owner_.size() != particles || pairs_ != pairs.size())
     plan_equal_counts(pairs, particles, threads);
   else if (passes_ >= rebalance_steps)
     rebalance(pairs, particles);
@@ -37,7 +37,7 @@ void ContactChunks::follow(const std::vector<uint64_t>& keys, const PairList& pa
     start_[t] = lo;
   }
   pairs_ = pairs.size();
-  assign_ranges(pairs, deferred_to_.size());
+  assign_owners(pairs, owner_.size());
 }
 
 void ContactChunks::plan_equal_counts(const PairList& pairs, size_t particles, int threads) {
@@ -45,9 +45,9 @@ void ContactChunks::plan_equal_counts(const PairList& pairs, size_t particles, i
   pairs_ = pairs.size();
   start_.assign(size_t(threads) + 1, 0);
   for (int t = 0; t <= threads; ++t) start_[size_t(t)] = pairs.size() * size_t(t) / size_t(threads);
-  slots_.assign(size_t(threads) * size_t(threads), {});
+  slots_.resize(size_t(threads));
   events_.resize(size_t(threads));
-  assign_ranges(pairs, particles);
+  assign_owners(pairs, particles);
 }
 
 // Each chunk gets an equal share of the time measured, taking the cost per contact as uniform within each old
@@ -73,32 +73,39 @@ void ContactChunks::rebalance(const PairList& pairs, size_t particles) {
       bounds[t] = std::max(bounds[t - 1], lo + size_t(share * double(hi - lo)));
     }
     start_ = std::move(bounds);
-    assign_ranges(pairs, particles);
+    assign_owners(pairs, particles);
   }
   std::fill(seconds_.begin(), seconds_.end(), 0.0);
   passes_ = 0;
 }
 
-void ContactChunks::assign_ranges(const PairList& pairs, size_t particles) {
+void ContactChunks::assign_owners(const PairList& pairs, size_t particles) {
   seconds_.assign(size_t(threads_), 0.0);
   passes_ = 0;
+  owner_.assign(particles, uint8_t(255));
+  for (int t = threads_ - 1; t >= 0; --t)
+    for (size_t c = start_[size_t(t)]; c < start_[size_t(t) + 1]; ++c) {
+      owner_[pairs.first[c]] = uint8_t(t);
+      owner_[pairs.second[c]] = uint8_t(t);
+    }
   particle_bounds_.assign(size_t(threads_) + 1, particles);
   particle_bounds_.front() = 0;
   for (size_t t = 1; t < size_t(threads_); ++t)
     particle_bounds_[t] = std::max(particle_bounds_[t - 1], start_[t] < pairs.size() ? size_t(pairs.first[start_[t]]) : particles);
-  // A particle is deferred when a chunk below its range touches it (no chunk above its range can).
-  deferred_to_.assign(particles, uint8_t(255));
-  for (size_t u = 0; u + 1 < size_t(threads_); ++u)
-    for (size_t c = start_[u]; c < start_[u + 1]; ++c)
-      for (const uint32_t k : {pairs.first[c], pairs.second[c]})  // the first too: a cut can split its pairs
-        if (k >= particle_bounds_[u + 1]) deferred_to_[k] = uint8_t(range_of(k));
   shared_.assign(size_t(threads_), {});
-  for (size_t t = 0; t < size_t(threads_); ++t) {
+  for (size_t t = 1; t < size_t(threads_); ++t)
     for (size_t c = start_[t]; c < start_[t + 1]; ++c)
-      if (deferred_to_[pairs.first[c]] != 255 || deferred_to_[pairs.second[c]] != 255) shared_[t].push_back(uint32_t(c));
-    shared_[t].push_back(UINT32_MAX);
+      if (owner_[pairs.first[c]] != t || owner_[pairs.second[c]] != t) shared_[t].push_back(uint32_t(c));
+  for (std::vector<uint32_t>& s : shared_) s.push_back(UINT32_MAX);
+  ++owners_version_;
+  zeroed_.assign(size_t(threads_), {});
+  for (uint32_t i = 0; i < uint32_t(particles);) {
+    const uint8_t t = owner_[i] == 255 ? 0 : owner_[i];
+    uint32_t end = i + 1;
+    while (end < particles && (owner_[end] == 255 ? 0 : owner_[end]) == t) ++end;
+    zeroed_[t].push_back({i, end});
+    i = end;
   }
-  ++ranges_version_;
 }
 
 }  // namespace rockdem

@@ -1,15 +1,12 @@
 #pragma once
 // The split of the particle–particle contacts between threads, for the threaded pass of the contact loop
-// (ContactForces<Law>::forces_parallel). The contacts are cut into one contiguous chunk per thread, and the
-// particles into one contiguous range per thread, cut where each chunk's first particle begins (the pairs are
-// sorted by their first particle, so chunk t touches no particle below range t). Each thread zeroes, sums and
-// integrates its own range. A particle that a lower chunk also touches is deferred: every chunk leaves its
-// share for it in a slot, and after the chunks its thread adds the slots chunk by chunk, each in contact order.
-// Every particle thus receives its contributions in ascending contact order, as in the serial pass: the sums
-// are bit-identical whatever the thread count and wherever the chunks are cut. No thread writes another's
-// range during the chunks (the cores shared the lines of those particles, and their neighbours', at every
-// step), and each thread then adds the wall contacts of its range.
-#include <algorithm>
+// (ContactForces<Law>::forces_parallel). The contacts are cut into one contiguous chunk per thread. A
+// particle is written directly only by the lowest chunk that touches it (its owner); a higher chunk leaves its
+// share for that particle in a slot, and the slots are added afterwards in contact order. Every particle thus
+// receives its contributions in ascending contact order, as in the serial pass: the sums are bit-identical
+// whatever the thread count and wherever the chunks are cut. The owners also split the wall contacts (each
+// thread those of its particles, after the slots are added) and the integration (contiguous ranges cut where
+// the chunks begin), so that a thread mostly reads and writes what its own core's cache holds.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -41,25 +38,26 @@ class ContactChunks {
 
   size_t begin(int t) const { return start_[size_t(t)]; }
   size_t end(int t) const { return start_[size_t(t) + 1]; }
-  // Per particle: the thread whose range holds it when it is deferred, otherwise 255 (its range's chunk writes
-  // it directly).
-  const uint8_t* deferred_to() const { return deferred_to_.data(); }
-  // Chunk u's slots for the deferred particles of thread t's range, in contact order.
-  std::vector<Slot>& slots(int u, int t) { return slots_[size_t(u) * size_t(threads_) + size_t(t)]; }
-  // Chunk t's contacts with a deferred particle, ascending, then UINT32_MAX: the only ones whose forces the pass
-  // does not write directly.
+  const uint8_t* owners() const { return owner_.data(); }
+  // The particles whose forces thread t zeroes before its pass, as runs of consecutive indices: those its chunk
+  // owns (no other thread writes them), for the first thread also those no chunk touches. Runs, not a list:
+  // zeroed one by one through a list, they took 5 µs of a granular step's 170 at two threads (2026-12-24).
+  struct Run {
+    uint32_t begin, end;
+  };
+  const std::vector<Run>& zeroed(int t) const { return zeroed_[size_t(t)]; }
+  std::vector<Slot>& slots(int t) { return slots_[size_t(t)]; }
+  // Chunk t's contacts with a particle that a lower chunk owns, ascending, then UINT32_MAX: the only ones whose
+  // forces the pass does not write directly.
   const std::vector<uint32_t>& shared(int t) const { return shared_[size_t(t)]; }
   std::vector<BondEvent>& events(int t) { return events_[size_t(t)]; }
-  // The threads' ranges [bounds[t], bounds[t + 1]), which they also integrate after the pass: a thread
-  // integrating particles whose forces another core wrote ran slower (on the granular bench the upper half of
-  // an even split took 1.36 × the other, 2026-12-24).
+  // The particles each thread integrates after the pass: contiguous ranges [bounds[t], bounds[t + 1]) cut
+  // where chunk t's first particle begins (the pairs are sorted by their first particle), so that a thread
+  // integrates the particles whose forces it wrote, not those of the other core's cache (on the granular bench
+  // the thread integrating the upper half of an even split took 1.36 × the other, 2026-12-24).
   const std::vector<size_t>& particle_bounds() const { return particle_bounds_; }
-  // The range of thread t holding particle i.
-  int range_of(uint32_t i) const {
-    return int(std::upper_bound(particle_bounds_.begin() + 1, particle_bounds_.end() - 1, size_t(i)) - particle_bounds_.begin()) - 1;
-  }
-  // Changes whenever the ranges or the deferred particles do (what a list kept per range must follow).
-  uint64_t ranges_version() const { return ranges_version_; }
+  // Changes whenever the owners do (what a list kept per owner must follow).
+  uint64_t owners_version() const { return owners_version_; }
   // Each thread adds the time its chunk took, from inside the pass (one slot per thread: no race).
   void add_seconds(int t, double s) { seconds_[size_t(t)] += s; }
 
@@ -70,17 +68,18 @@ class ContactChunks {
  private:
   void plan_equal_counts(const PairList& pairs, size_t particles, int threads);
   void rebalance(const PairList& pairs, size_t particles);
-  void assign_ranges(const PairList& pairs, size_t particles);
+  void assign_owners(const PairList& pairs, size_t particles);
 
   int threads_ = 0;
   size_t pairs_ = 0;
   int passes_ = 0;                 // passes since the bounds were last set
   std::vector<size_t> start_;      // chunk t is [start_[t], start_[t + 1])
-  std::vector<uint8_t> deferred_to_;
+  std::vector<uint8_t> owner_;     // per particle: the lowest chunk that touches it
   std::vector<size_t> particle_bounds_;
-  uint64_t ranges_version_ = 0;
+  uint64_t owners_version_ = 0;
+  std::vector<std::vector<Run>> zeroed_;
   std::vector<double> seconds_;    // per chunk: time taken since the bounds were last set
-  std::vector<std::vector<Slot>> slots_;  // threads × threads: [chunk][range]
+  std::vector<std::vector<Slot>> slots_;
   std::vector<std::vector<uint32_t>> shared_;
   std::vector<std::vector<BondEvent>> events_;
 };

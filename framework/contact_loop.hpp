@@ -151,33 +151,42 @@ class ContactForces final : public ContactModel, public ContactProbe {
     Particles& p = scene.particles;
     const double dt = scene.dt;
     chunks_.prepare(pairs_, p.size(), threads);
-    if (wall_lists_version_ != chunks_.ranges_version() || wall_listed_ != wall_pairs_.size()) list_walls_by_range(threads);
+    if (wall_lists_version_ != chunks_.owners_version() || wall_listed_ != wall_pairs_.size()) list_walls_by_owner(threads);
 #pragma omp parallel num_threads(threads)
     {
-      // One barrier: after it each thread adds the slots and the wall contacts of its range. The chunks balance
-      // each thread's own work, the wait left out. Hand-offs by flags instead ran no faster alone, and 2-8
-      // times slower than the barrier with two runs of two threads on two cores (2026-12-24).
+      // The first thread adds the slots (the higher chunks' shares for particles a lower chunk owns; at two
+      // threads it owns them all) while the others add their wall contacts; out of line, as inlined they cost
+      // the contact loop its registers. The chunks balance each thread's own work, waits left out. One barrier
+      // at two threads (there were three); hand-offs by flags ran no faster alone, and 2-8 times slower than
+      // barriers with two runs of two threads on two cores (2026-12-24).
       if (omp_get_num_threads() == threads) {
         using clock = std::chrono::steady_clock;
         const int t = omp_get_thread_num();
         const auto started = clock::now();
         run_chunk(p, dt, t);
-        const auto ran = clock::now();
+        auto work = clock::now() - started;
 #pragma omp barrier
-        const auto finishing = clock::now();
-        finish_range(scene, t);
-        chunks_.add_seconds(t, std::chrono::duration<double>((ran - started) + (clock::now() - finishing)).count());
-      } else {  // a smaller team than asked for (a thread limit): it shares the chunks out
+        if (t == 0) {
+          const auto slots_started = clock::now();
+          add_slots(p, threads);
+          work += clock::now() - slots_started;
+        }
+        if (threads > 2) {  // the slots can reach any owner but the last: each waits for them before its walls
+#pragma omp barrier
+        }
+        const auto walls_started = clock::now();
+        add_walls_of(scene, t);
+        work += clock::now() - walls_started;
+        chunks_.add_seconds(t, std::chrono::duration<double>(work).count());
+      } else {  // a smaller team than asked for (a thread limit): it shares the chunks out, with barriers
 #pragma omp for schedule(static, 1)
         for (int t = 0; t < threads; ++t) run_chunk(p, dt, t);
+#pragma omp master
+        add_slots(p, threads);
+#pragma omp barrier
 #pragma omp for schedule(static, 1) nowait
-        for (int t = 0; t < threads; ++t) finish_range(scene, t);
+        for (int t = 0; t < threads; ++t) add_walls_of(scene, t);
       }
-    }
-    for (int t = 0; t < threads; ++t) {
-      std::vector<BondEvent>& ce = chunks_.events(t);
-      events_.insert(events_.end(), ce.begin(), ce.end());
-      ce.clear();
     }
     for (auto& w : scene.walls) w.force.setZero(), w.normal_stiffness = 0, w.contacts = 0;
     for (size_t c = 0; c < wall_pairs_.size(); ++c) {
@@ -190,15 +199,16 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
   }
 
-  // Chunk t: the serial pass's loop, but a contact with a deferred particle (ContactChunks::shared, a few
-  // hundred of 25,000 on the granular bench) leaves that share in a slot, out of line (the slot test on every
-  // contact took 1.16 × the serial time at one thread). The second and last call of `evaluate`: a third
+  // Chunk t: the serial pass's loop, but a contact with a particle a lower chunk owns (ContactChunks::shared, a
+  // few hundred of 25,000 on the granular bench) leaves that share in a slot, out of line (the slot test on
+  // every contact took 1.16 × the serial time at one thread). The second and last call of `evaluate`: a third
   // stopped GCC inlining it (contact_bond 25 % slower at one thread, 2026-12-24).
   [[gnu::noinline, gnu::aligned(64)]] void run_chunk(Particles& p, double dt, int t) {
-    const size_t lo = chunks_.particle_bounds()[size_t(t)], hi = chunks_.particle_bounds()[size_t(t) + 1];
-    std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec2::Zero());
-    std::fill(p.torque.begin() + lo, p.torque.begin() + hi, 0.0);
-    for (int r = 0; r < threads_of_chunks(); ++r) chunks_.slots(t, r).clear();
+    for (const ContactChunks::Run r : chunks_.zeroed(t)) {
+      std::fill(p.force.begin() + r.begin, p.force.begin() + r.end, Vec2::Zero());
+      std::fill(p.torque.begin() + r.begin, p.torque.begin() + r.end, 0.0);
+    }
+    chunks_.slots(t).clear();
     const uint32_t* fi = pairs_.first.data();
     const uint32_t* fj = pairs_.second.data();
     State* st = state_.data();
@@ -225,36 +235,41 @@ class ContactForces final : public ContactModel, public ContactProbe {
       }
     }
   }
-  int threads_of_chunks() const { return int(chunks_.particle_bounds().size()) - 1; }
 
-  // A shared contact's force: written to a particle of chunk t's own range, left in a slot for a deferred one.
+  // A shared contact's force: written to the particle chunk t owns, left in a slot for the other.
   [[gnu::noinline]] void share(Particles& p, int t, uint32_t i, uint32_t j, const Vec2& fj_vec, double ti, double tj) {
-    const uint8_t* to = chunks_.deferred_to();
-    if (to[j] == 255) {
+    const uint8_t* owner = chunks_.owners();
+    std::vector<ContactChunks::Slot>& slots = chunks_.slots(t);
+    if (owner[j] == t) {
       p.force[j] += fj_vec;
       p.torque[j] += tj;
     } else {
-      chunks_.slots(t, to[j]).push_back({j, fj_vec, tj});
+      slots.push_back({j, fj_vec, tj});
     }
-    if (to[i] == 255) {
+    if (owner[i] == t) {
       p.force[i] -= fj_vec;
       p.torque[i] += ti;
     } else {
-      chunks_.slots(t, to[i]).push_back({i, -fj_vec, ti});
+      slots.push_back({i, -fj_vec, ti});
     }
   }
 
-  // Thread t's range after the chunks: the slots for its deferred particles, chunk by chunk (the chunks below
-  // it and its own), then its wall contacts.
-  [[gnu::noinline]] void finish_range(Scene& scene, int t) {
+  [[gnu::noinline]] void add_slots(Particles& p, int threads) {
+    for (int t = 0; t < threads; ++t) {
+      std::vector<BondEvent>& ce = chunks_.events(t);
+      events_.insert(events_.end(), ce.begin(), ce.end());
+      ce.clear();
+    }
+    for (int t = 1; t < threads; ++t)
+      for (const ContactChunks::Slot& sl : chunks_.slots(t)) {
+        p.force[sl.particle] += sl.force;
+        p.torque[sl.particle] += sl.torque;
+      }
+  }
+  [[gnu::noinline]] void add_walls_of(Scene& scene, int t) {
     Vec2* force = scene.particles.force.data();
     double* torque = scene.particles.torque.data();
-    for (int u = 0; u <= t; ++u)
-      for (const ContactChunks::Slot& sl : chunks_.slots(u, t)) {
-        force[sl.particle] += sl.force;
-        torque[sl.particle] += sl.torque;
-      }
-    for (const uint32_t c : walls_of_range_[size_t(t)]) {
+    for (const uint32_t c : walls_of_owner_[size_t(t)]) {
       WallShare& out = wall_shares_[c];
       double ti;
       out.acts = wall_pair_force(scene, c, out.on_wall, out.normal_stiffness, ti);
@@ -265,12 +280,17 @@ class ContactForces final : public ContactModel, public ContactProbe {
     }
   }
 
-  // A wall pair goes to the thread whose range holds its particle.
-  void list_walls_by_range(int threads) {
-    walls_of_range_.assign(size_t(threads), {});
-    for (uint32_t c = 0; c < uint32_t(wall_pairs_.size()); ++c) walls_of_range_[size_t(chunks_.range_of(wall_pairs_.second[c]))].push_back(c);
+  // A wall pair goes to the thread that owns its particle (the first one if no particle contact touches it:
+  // that thread zeroes the untouched particles' forces).
+  void list_walls_by_owner(int threads) {
+    walls_of_owner_.assign(size_t(threads), {});
+    const uint8_t* owner = chunks_.owners();
+    for (uint32_t c = 0; c < uint32_t(wall_pairs_.size()); ++c) {
+      const uint8_t o = owner[wall_pairs_.second[c]];
+      walls_of_owner_[o == 255 ? 0 : o].push_back(c);
+    }
     wall_shares_.resize(wall_pairs_.size());
-    wall_lists_version_ = chunks_.ranges_version();
+    wall_lists_version_ = chunks_.owners_version();
     wall_listed_ = wall_pairs_.size();
   }
 
@@ -443,7 +463,7 @@ class ContactForces final : public ContactModel, public ContactProbe {
     double normal_stiffness;
     bool acts;
   };
-  std::vector<std::vector<uint32_t>> walls_of_range_;  // per thread: its wall pairs, in pair order
+  std::vector<std::vector<uint32_t>> walls_of_owner_;  // per thread: its wall pairs, in pair order
   std::vector<WallShare> wall_shares_;                 // per wall pair: what its wall sums, in pair order
   uint64_t wall_lists_version_ = ~uint64_t(0);
   size_t wall_listed_ = ~size_t(0);

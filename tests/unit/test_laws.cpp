@@ -171,7 +171,7 @@ TEST_CASE("laws: every law of tests/laws gives the same state on 1, 2 and 3 thre
       const std::string out1 = test::temp_dir("harness_1_" + law), out2 = test::temp_dir("harness_2_" + law);
       const FinalState one = run(both, 1, out1);
       const FinalState two = run(both, 2, out2);
-      // Three threads: a range then takes slots from two chunks below it.
+      // Three threads: slots then come from two chunks, for two owners.
       const FinalState three = run(both, 3, test::temp_dir("harness_3_" + law));
       // Two threads asked for inside a parallel region, where the team is one thread: the pass's other path.
       FinalState one_of_two;
