@@ -26,7 +26,7 @@ class ContactChunks {
   };
 
   // Call before each threaded pass: plans the chunks when the contacts, the particles or the thread count
-  // changed, and moves the bounds every `rebalance_steps` passes by the time each chunk took.
+  // changed, and moves the bounds every `rebalance_steps` passes by the time each thread worked.
   void prepare(const PairList& pairs, size_t particles, int threads);
   // The contacts changed wholesale (a load): plan afresh at the next pass.
   void invalidate() { threads_ = 0; }
@@ -58,7 +58,8 @@ class ContactChunks {
   const std::vector<size_t>& particle_bounds() const { return particle_bounds_; }
   // Changes whenever the owners do (what a list kept per owner must follow).
   uint64_t owners_version() const { return owners_version_; }
-  // Each thread adds the time its chunk took, from inside the pass (one slot per thread: no race).
+  // Each thread adds the time it worked, from inside the pass: its chunk, its slots and its wall contacts, the
+  // waits left out (one entry per thread: no race).
   void add_seconds(int t, double s) { seconds_[size_t(t)] += s; }
 
   // Contacts do not cost the same (a bond under load, a residual contact, a pair within the skin that does not

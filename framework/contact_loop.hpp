@@ -155,10 +155,10 @@ class ContactForces final : public ContactModel, public ContactProbe {
 #pragma omp parallel num_threads(threads)
     {
       // The first thread adds the slots (the higher chunks' shares for particles a lower chunk owns; at two
-      // threads it owns them all) while the others add their wall contacts; out of line, as inlined they cost
-      // the contact loop its registers. The chunks balance each thread's own work, waits left out. One barrier
-      // at two threads (there were three); hand-offs by flags ran no faster alone, and 2-8 times slower than
-      // barriers with two runs of two threads on two cores (2026-12-24).
+      // threads it owns them all) while, at two threads, the other adds its wall contacts; out of line, as
+      // inlined they cost the contact loop its registers. The chunks balance each thread's own work, waits left
+      // out. One barrier at two threads (there were three); hand-offs by flags ran no faster alone, and 2-9
+      // times slower than barriers with two runs of two threads on two cores (2026-12-24).
       if (omp_get_num_threads() == threads) {
         using clock = std::chrono::steady_clock;
         const int t = omp_get_thread_num();
@@ -200,9 +200,9 @@ class ContactForces final : public ContactModel, public ContactProbe {
   }
 
   // Chunk t: the serial pass's loop, but a contact with a particle a lower chunk owns (ContactChunks::shared, a
-  // few hundred of 25,000 on the granular bench) leaves that share in a slot, out of line (the slot test on
-  // every contact took 1.16 × the serial time at one thread). The second and last call of `evaluate`: a third
-  // stopped GCC inlining it (contact_bond 25 % slower at one thread, 2026-12-24).
+  // few hundred of 25,000 on the granular bench) leaves that share in a slot, out of line (with the slot test on
+  // every contact, the threaded pass at one thread took 1.16 × the serial). The second and last call of
+  // `evaluate`: a third stopped GCC inlining it (contact_bond 25 % slower at one thread, 2026-12-24).
   [[gnu::noinline, gnu::aligned(64)]] void run_chunk(Particles& p, double dt, int t) {
     for (const ContactChunks::Run r : chunks_.zeroed(t)) {
       std::fill(p.force.begin() + r.begin, p.force.begin() + r.end, Vec2::Zero());

@@ -1,8 +1,8 @@
 #pragma once
 // The pieces of the contact loop (contact_loop.hpp) that do not need its class: the merge that carries contact
 // state across neighbour-list rebuilds, the critical time step (of free discs, and of a scene with rigid
-// clumps), and the sums over contacts that measurements read. `params_of(c)` and `wall_params(w)` give each
-// contact's parameters.
+// clumps), the sums over contacts that measurements read, and the installation of bonds (`bond_pairs`).
+// `params_of(c)` and `wall_params(w)` give each contact's parameters.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -175,12 +175,19 @@ TEST_CASE("laws: every law of tests/laws gives the same state on 1, 2 and 3 thre
       const FinalState three = run(both, 3, test::temp_dir("harness_3_" + law));
       // Two threads asked for inside a parallel region, where the team is one thread: the pass's other path.
       FinalState one_of_two;
+      int outer_team = 0;
+      const int levels = omp_get_max_active_levels();
       omp_set_max_active_levels(1);
 #pragma omp parallel num_threads(2)
       {
 #pragma omp master
-        one_of_two = run(both, 2, test::temp_dir("harness_team_" + law));
+        {
+          outer_team = omp_get_num_threads();  // two, or the inner region would not be held to one thread
+          one_of_two = run(both, 2, test::temp_dir("harness_team_" + law));
+        }
       }
+      omp_set_max_active_levels(levels);
+      REQUIRE(outer_team == 2);
       INFO(file << ": " << one.pairs.size() / 2 << " contacts, " << one.events << " bond breaks");
       REQUIRE(one.pairs.size() / 2 > 1024);
       CHECK(one == two);
