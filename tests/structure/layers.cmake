@@ -38,8 +38,11 @@ foreach(folder framework components contact_laws)
     if(hits AND NOT f STREQUAL "contact_laws/registration.hpp")
       string(APPEND failures "${f} includes framework/contact_loop.hpp (only contact_laws/registration.hpp instantiates the loop)\n")
     endif()
-    file(STRINGS "${root}/${f}" all_lines)
-    list(LENGTH all_lines n)
+    # Counted as newlines: file(STRINGS) makes a CMake list, in which a ';' splits a line and an unclosed '['
+    # joins lines, so it counted framework/config.cpp's 608 lines as 61.
+    file(READ "${root}/${f}" text)
+    string(REGEX MATCHALL "\n" newlines "${text}")
+    list(LENGTH newlines n)
     if(n GREATER 500)
       string(APPEND failures "${f} has ${n} lines (over 500)\n")
     endif()
