@@ -58,8 +58,8 @@ class ContactChunks {
   const std::vector<size_t>& particle_bounds() const { return particle_bounds_; }
   // Changes whenever the owners do (what a list kept per owner must follow).
   uint64_t owners_version() const { return owners_version_; }
-  // Each thread adds the time it worked, from inside the pass: its chunk, its slots and its wall contacts, the
-  // waits left out (one entry per thread: no race).
+  // The time chunk t's work took, added from inside the pass by the thread that ran it: the chunk, its wall
+  // contacts and (chunk 0) the slots, the waits left out (one thread at a time per entry: no race).
   void add_seconds(int t, double s) { seconds_[size_t(t)] += s; }
 
   // Contacts do not cost the same (a bond under load, a residual contact, a pair within the skin that does not

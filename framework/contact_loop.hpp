@@ -12,8 +12,6 @@
 #include <string>
 #include <vector>
 
-#include <omp.h>
-
 #include "framework/config.hpp"
 #include "framework/contact_chunks.hpp"
 #include "framework/contact_geometry.hpp"
@@ -152,40 +150,37 @@ class ContactForces final : public ContactModel, public ContactProbe {
     const double dt = scene.dt;
     chunks_.prepare(pairs_, p.size(), threads);
     if (wall_lists_version_ != chunks_.owners_version() || wall_listed_ != wall_pairs_.size()) list_walls_by_owner(threads);
+    using clock = std::chrono::steady_clock;
+    auto seconds_since = [](clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); };
 #pragma omp parallel num_threads(threads)
     {
+      // Chunk t runs on thread t (a smaller team than asked for, under a thread limit, shares the chunks out).
       // The first thread adds the slots (the higher chunks' shares for particles a lower chunk owns; at two
       // threads it owns them all) while, at two threads, the other adds its wall contacts; out of line, as
-      // inlined they cost the contact loop its registers. The chunks balance each thread's own work, waits left
+      // inlined they cost the contact loop its registers. The chunks balance each chunk's own work, waits left
       // out. One barrier at two threads (there were three); hand-offs by flags ran no faster alone, and 2-9
       // times slower than barriers with two runs of two threads on two cores (2026-12-24).
-      if (omp_get_num_threads() == threads) {
-        using clock = std::chrono::steady_clock;
-        const int t = omp_get_thread_num();
+#pragma omp for schedule(static, 1) nowait
+      for (int t = 0; t < threads; ++t) {
         const auto started = clock::now();
         run_chunk(p, dt, t);
-        auto work = clock::now() - started;
+        chunks_.add_seconds(t, seconds_since(started));
+      }
 #pragma omp barrier
-        if (t == 0) {
-          const auto slots_started = clock::now();
-          add_slots(p, threads);
-          work += clock::now() - slots_started;
-        }
-        if (threads > 2) {  // the slots can reach any owner but the last: each waits for them before its walls
-#pragma omp barrier
-        }
-        const auto walls_started = clock::now();
-        add_walls_of(scene, t);
-        work += clock::now() - walls_started;
-        chunks_.add_seconds(t, std::chrono::duration<double>(work).count());
-      } else {  // a smaller team than asked for (a thread limit): it shares the chunks out, with barriers
-#pragma omp for schedule(static, 1)
-        for (int t = 0; t < threads; ++t) run_chunk(p, dt, t);
 #pragma omp master
+      {
+        const auto started = clock::now();
         add_slots(p, threads);
+        chunks_.add_seconds(0, seconds_since(started));
+      }
+      if (threads > 2) {  // the slots can reach any owner but the last: each waits for them before its walls
 #pragma omp barrier
+      }
 #pragma omp for schedule(static, 1) nowait
-        for (int t = 0; t < threads; ++t) add_walls_of(scene, t);
+      for (int t = 0; t < threads; ++t) {
+        const auto started = clock::now();
+        add_walls_of(scene, t);
+        chunks_.add_seconds(t, seconds_since(started));
       }
     }
     for (auto& w : scene.walls) w.force.setZero(), w.normal_stiffness = 0, w.contacts = 0;
