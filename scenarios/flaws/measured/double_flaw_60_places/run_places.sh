@@ -3,7 +3,7 @@
 # discs, parallel_bond at 3,308 (its shipped and its calibrated set), variants of the jiang_bond set at 3,308 (one
 # or two changes each, the strip's tensile strength among them) and both laws at 13,230 run past the peak, then
 # break_places.py on each set. Two runs
-# at once, one thread each; 42 minutes on the project's 2-core machine with the specimens in the cache
+# at once, one thread each; 48 minutes on the project's 2-core machine with the specimens in the cache
 # (building the 13,230-disc one takes about 4 more).
 # Usage: scenarios/flaws/measured/double_flaw_60_places/run_places.sh [ROCKDEM] [WORK_FOLDER]
 set -euo pipefail
@@ -22,8 +22,9 @@ work=${2:-$(mktemp -d)}
 # raised to 600, 800, 1,000 and 2,000 MPa (1,000 MPa also with no unbonded pairs and with the shear peak at 200 MPa,
 # 1,000 and 2,000 MPa with 45 % of the pairs unbonded);
 # the parallel bond's calibrated set (scenarios/ldb/measured/calibrate_parallel_bond/, rounded); the 2,000 MPa
-# strip at 13,230 discs, with the scenario's stop and run on; last, both shipped sets at 13,230 discs
-# run on to 70 % below the peak.
+# strip at 13,230 discs, with the scenario's stop and run on; both shipped sets at 13,230 discs
+# run on to 70 % below the peak; last, the shipped jiang_bond set loaded 4 and 16 times more slowly (the platens at
+# 0.0125 and 0.003125 m/s instead of 0.05), and at 0.0125 m/s with the load phase's local damping at 0.2 instead of 0.7.
 sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3mm 0.498mm"
       "parallel_bond_3308 parallel_bond 0.3mm 0.498mm" "jiang_bond_13230 jiang_bond 0.15mm 0.249mm"
       "jiang_bond_unbonded_0_3308 jiang_bond 0.3mm 0.498mm --set contact_law.unbonded_fraction=0"
@@ -48,7 +49,10 @@ sets=("jiang_bond_827 jiang_bond 0.6mm 0.996mm" "jiang_bond_3308 jiang_bond 0.3m
       "jiang_bond_tensile_2000MPa_13230 jiang_bond 0.15mm 0.249mm --set contact_law.tensile_strength=2000MPa"
       "jiang_bond_tensile_2000MPa_peak_drop_0.7_13230 jiang_bond 0.15mm 0.249mm --set contact_law.tensile_strength=2000MPa --set phases.1.stop.peak_drop=0.7"
       "jiang_bond_peak_drop_0.7_13230 jiang_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7"
-      "parallel_bond_peak_drop_0.7_13230 parallel_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7")
+      "parallel_bond_peak_drop_0.7_13230 parallel_bond 0.15mm 0.249mm --set phases.1.stop.peak_drop=0.7"
+      "jiang_bond_platen_0.0125_3308 jiang_bond 0.3mm 0.498mm --set phases.1.controllers.0.velocity=0.0125m/s"
+      "jiang_bond_platen_0.003125_3308 jiang_bond 0.3mm 0.498mm --set phases.1.controllers.0.velocity=0.003125m/s"
+      "jiang_bond_platen_0.0125_damping_0.2_3308 jiang_bond 0.3mm 0.498mm --set phases.1.controllers.0.velocity=0.0125m/s --set phases.1.local_damping=0.2")
 jobs=()
 for s in "${sets[@]}"; do
   read -r name law r_min r_max extra <<<"$s"
