@@ -14,15 +14,17 @@ seed: 1
 vars:
   r_min: 0.6 mm
   r_max: 0.996 mm
+  packing_seed: 7         # the specimen's packing (specimen.yaml), drawn apart from `seed`
   grain_size: 5 mm
   angle: 45 deg           # inclination of the lower flaw from the horizontal
   flaw_length: 10 mm
   aperture: 2 mm
+  peak_drop: 0.3          # the test ends once the load has fallen this share below its peak
   upper_x: -3 mm
   upper_y: 6 mm
   lower_x: 3 mm
   lower_y: -6 mm
-specimen: {packer: load, scenario: ../ldb/specimen.yaml, vars: {r_min: $r_min, r_max: $r_max}}
+specimen: {packer: load, scenario: ../ldb/specimen.yaml, vars: {r_min: $r_min, r_max: $r_max, packing_seed: $packing_seed}}
 recorders:
   - {kind: series, every: 200}
   - {kind: report, phase: load, every: 50}
@@ -38,4 +40,4 @@ phases:
     zero_velocities: true
   - name: load
     controllers: [{kind: platen, walls: [top, bottom], velocity: 0.05 m/s}]
-    stop: {peak_drop: 0.3, axial_strain: 0.02}
+    stop: {peak_drop: $peak_drop, axial_strain: 0.02}

@@ -9,10 +9,11 @@ seed: 1
 vars:
   r_min: 0.6 mm           # particle size of the specimen (radii uniform in [r_min, r_max])
   r_max: 0.996 mm
+  packing_seed: 7         # the specimen's packing (specimen_disc.yaml), drawn apart from `seed`
   grain_size: 5 mm        # Voronoi grains: only a law file with a group_contact_law on grain_* uses them
   interaction_range: 1    # bond_installer: also bond pairs within this multiple of r_i + r_j (1: off)
   radius_ratio: 1.5       # the jaw's radius over the disc's (ISRM)
-specimen: {packer: load, scenario: specimen_disc.yaml, vars: {r_min: $r_min, r_max: $r_max}}
+specimen: {packer: load, scenario: specimen_disc.yaml, vars: {r_min: $r_min, r_max: $r_max, packing_seed: $packing_seed}}
 recorders:
   - {kind: series, every: 200}
   - {kind: report, phase: load, test: brazilian, every: 20}

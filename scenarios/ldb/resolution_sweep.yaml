@@ -1,6 +1,6 @@
 # The shipped jiang_bond set on the main job at three resolutions (discs about 827, 3,300 and 13,200; the same
 # r_max/r_min = 1.66), seeds 1–5: how far the macro figures depend on the disc size. One packing per resolution
-# (specimen.yaml has its own seed, 7); the seeds draw the bonds' strength scatter and which pairs stay unbonded.
+# (`vars.packing_seed`, 7 by default); the seeds draw the bonds' strength scatter and which pairs stay unbonded.
 # Building the finest specimen takes 10–15 minutes, each of its runs about 3 minutes of CPU.
 # The measured table: scenarios/ldb/measured/resolution_sweep/.
 #   rockdem sweep scenarios/ldb/resolution_sweep.yaml --jobs 2

@@ -11,9 +11,10 @@
 # (keep `bond_gap` equal to the installers' gap). Size as in Potyondy & Cundall (2004): 31.7 × 63.4 mm, radii
 # uniform in [r_min, 1.66 r_min]. r_min 0.6 mm gives about 830 discs.
 name: ldb_specimen
-seed: 7
+seed: $packing_seed
 material: {density: 2630 kg/m^3}
 vars:
+  packing_seed: 7         # the packing's draws (radii, places); the tests pass their own packing_seed, 7 by default
   r_min: 0.6 mm
   r_max: 0.996 mm
   installation_stress: 0.1 MPa

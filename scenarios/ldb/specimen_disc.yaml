@@ -2,9 +2,10 @@
 # installation stress, floater elimination), then cut to the inscribed disc (D = 31.7 mm); the top and bottom
 # walls stay as the platens, just touching the poles.
 name: ldb_specimen_disc
-seed: 7
+seed: $packing_seed
 material: {density: 2630 kg/m^3}
 vars:
+  packing_seed: 7         # the packing's draws; the tests pass their own packing_seed, 7 by default
   r_min: 0.6 mm
   r_max: 0.996 mm
   installation_stress: 0.1 MPa

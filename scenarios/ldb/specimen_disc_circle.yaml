@@ -5,9 +5,10 @@
 # curved jaws can bear on an arc of the disc. The circle's halves, walls `top` and `bottom`, stay with the
 # specimen: brazilian_circle.yaml makes them flat platens, brazilian_circle_jaws.yaml jaws.
 name: ldb_specimen_disc_circle
-seed: 7
+seed: $packing_seed
 material: {density: 2630 kg/m^3}
 vars:
+  packing_seed: 7         # the packing's draws; the tests pass their own packing_seed, 7 by default
   r_min: 0.6 mm
   r_max: 0.996 mm
   diameter: 30.2 mm       # the circle's; the Brazilian disc's diameter D

@@ -7,8 +7,9 @@ seed: 1                         # the bonds' strength scatter and which pairs st
 vars:
   r_min: 0.8 mm                 # radii uniform in [r_min, r_max]
   r_max: 1.33 mm
+  packing_seed: 7         # the specimen's packing (specimen.yaml), drawn apart from `seed`
   confining: 5 MPa
-specimen: {packer: load, scenario: ../ldb/specimen.yaml, vars: {r_min: $r_min, r_max: $r_max}}
+specimen: {packer: load, scenario: ../ldb/specimen.yaml, vars: {r_min: $r_min, r_max: $r_max, packing_seed: $packing_seed}}
 recorders:
   - {kind: series, every: 200}
   - {kind: report, phase: load, every: 50}
