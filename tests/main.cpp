@@ -1,8 +1,8 @@
 // Every test process keeps the specimens it builds in a cache of its own, never in the user's
 // (~/.cache/rockdem): tests stay independent of each other and of the machine. The rockdem processes a test
 // starts inherit it. A cache given from outside (ROCKDEM_SPECIMEN_CACHE) is used as it is.
-// The process's folders (support.hpp's temp_dir, the cache) are all named rockdem_test_<pid>_...: removed when
-// every case passed, kept for a look when one failed.
+// The process's folders (support.hpp's temp_dir) are all named rockdem_test_<pid>_...: removed when every case
+// passed, kept for a look when one failed. Its own specimen cache goes in every case.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 #include <unistd.h>

@@ -1,6 +1,6 @@
 # double_flaw_sweep_3308.yaml with the packing varied instead of the bonds: five packings of the 3,308-disc
-# specimen (`vars.packing_seed` 1–5, each built once by ../ldb/specimen.yaml and cached) bonded with the same draw
-# (seed 1), the lower flaw at 0–90°, both laws. The other sweeps vary the bond draws on one packing (seed 7).
+# specimen (`vars.packing_seed` 1–5, each built once by ../ldb/specimen.yaml and cached) bonded with bond seed 1,
+# the lower flaw at 0–90°, both laws. The other sweeps vary the bond draws on one packing (packing 7).
 #   rockdem sweep scenarios/flaws/double_flaw_sweep_3308_packings.yaml --jobs 2
 sweep: double_flaw_angles_3308_packings
 description: Two open flaws (10 mm, aperture 2 mm), the lower one at 0–90°, jiang_bond and parallel_bond, packings 1–5 (bond seed 1), 3,308 discs.

@@ -1,6 +1,6 @@
 # single_flaw_sweep_13230.yaml with the packing varied instead of the bonds: five packings of the 13,230-disc
-# specimen (`vars.packing_seed` 1–5, each built once by ../ldb/specimen.yaml and cached; about 7 minutes each at
-# one thread) bonded with the same draw (seed 1), the flaw at 30°, 45° and 60°, the shipped law.
+# specimen (`vars.packing_seed` 1–5, each built once by ../ldb/specimen.yaml and cached; 4–9 minutes each at
+# one thread, two at once) bonded with bond seed 1, the flaw at 30°, 45° and 60°, the shipped law.
 #   rockdem sweep scenarios/flaws/single_flaw_sweep_13230_packings.yaml --jobs 2
 sweep: single_flaw_angles_13230_packings
 description: One open flaw (12 mm, aperture 2 mm) at 30°, 45° and 60°, jiang_bond, packings 1–5 (bond seed 1), 13,230 discs.
