@@ -3,9 +3,10 @@
 # rest at the installation stress. Built once and shared like specimen.yaml; the tests load it with
 # `packer: load, scenario: specimen_clumps.yaml`.
 name: ldb_specimen_clumps
-seed: 7
+seed: $packing_seed
 material: {density: 2630 kg/m^3}
 vars:
+  packing_seed: 7         # the packing's draws, its discs' and the clumps' turns; the tests pass their own, 7 by default
   r_min: 0.6 mm
   r_max: 0.996 mm
   compaction_stress: 1 MPa
@@ -15,7 +16,7 @@ vars:
   aspect_ratio: 1.5
   discs_from: specimen.yaml   # the disc specimen whose discs become clumps (specimen_disc.yaml: the square one)
 contact_law: {name: linear, modulus: 60 GPa, stiffness_ratio: 2.5, friction: 0.1}
-specimen: {packer: load, scenario: $discs_from, vars: {r_min: $r_min, r_max: $r_max}}
+specimen: {packer: load, scenario: $discs_from, vars: {r_min: $r_min, r_max: $r_max, packing_seed: $packing_seed}}
 recorders:
   - {kind: series, every: 1000}
   - {kind: specimen_report, gap: $bond_gap}

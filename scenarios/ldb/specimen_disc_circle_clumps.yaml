@@ -3,9 +3,10 @@
 # every clump scaled by one factor until the mean stress inside the circle is the installation stress at rest
 # (as the disc specimen's genesis holds it: a circle cannot hold a stress by moving its arcs).
 name: ldb_specimen_disc_circle_clumps
-seed: 7
+seed: $packing_seed
 material: {density: 2630 kg/m^3}
 vars:
+  packing_seed: 7         # the packing's draws, its discs' and the clumps' turns; the tests pass their own, 7 by default
   r_min: 0.6 mm
   r_max: 0.996 mm
   installation_stress: 0.1 MPa
@@ -13,7 +14,7 @@ vars:
   members: 2
   aspect_ratio: 1.5
 contact_law: {name: linear, modulus: 60 GPa, stiffness_ratio: 2.5, friction: 0.1}
-specimen: {packer: load, scenario: specimen_disc_circle.yaml, vars: {r_min: $r_min, r_max: $r_max}}
+specimen: {packer: load, scenario: specimen_disc_circle.yaml, vars: {r_min: $r_min, r_max: $r_max, packing_seed: $packing_seed}}
 recorders:
   - {kind: series, every: 1000}
   - {kind: specimen_report, gap: $bond_gap}
