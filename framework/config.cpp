@@ -317,6 +317,12 @@ void substitute_vars(YAML::Node& root, const std::string& path, SourceInfo& src)
 
 }  // namespace
 
+std::string set_var_name(const std::string& key) {
+  if (!key.starts_with("vars.")) return "";
+  const std::string rest = key.substr(5);
+  return rest.substr(0, rest.find('.'));
+}
+
 ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std::string>& sets, bool unsafe_lua) {
   auto src = std::make_shared<SourceInfo>();
   src->file = path;
@@ -342,11 +348,24 @@ ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std:
     throw ConfigError(path + ":1:1: (top level): a scenario must be a map of keys, found " +
                       std::string(root.IsNull() ? "an empty file" : type_name(root)));
 
+  // A --set of a var the file does not declare would change nothing, silently (a misspelt name runs the
+  // default): it is an error, naming the vars there are.
+  std::vector<std::string> declared;
+  std::string declared_text;
+  if (const YAML::Node vars = root["vars"]; vars.IsMap())
+    for (const auto& kv : vars) {
+      declared.push_back(kv.first.as<std::string>());
+      declared_text += (declared_text.empty() ? "" : ", ") + declared.back();
+    }
   for (const std::string& s : sets) {
     auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0)
       throw ConfigError(path + ": --set " + s + ": expected key.path=value");
     std::string key = s.substr(0, eq), text = s.substr(eq + 1);
+    if (const std::string name = set_var_name(key);
+        !name.empty() && std::find(declared.begin(), declared.end(), name) == declared.end())
+      throw ConfigError(path + ": --set " + s + ": the scenario has no var '" + name + "'" +
+                        (declared.empty() ? std::string(" (it has no vars)") : ", expected one of: " + declared_text));
     YAML::Node value;
     try {
       value = YAML::Load(text);

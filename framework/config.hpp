@@ -76,6 +76,8 @@ class ConfigNode {
 // A `vars: {name: value}` block as the --set overrides "vars.name=value" that hand it to another scenario
 // (none when the block is absent; a block that is not a map fails with its location).
 std::vector<std::string> vars_overrides(const ConfigNode& vars);
+// The var a --set key names ("vars.confining" -> "confining"), or "" for any other key.
+std::string set_var_name(const std::string& key);
 
 // Loads a scenario file and applies --set overrides. Malformed YAML and missing files are ConfigErrors.
 class ConfigTree {

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "components/analysis/macro_properties.hpp"
@@ -67,6 +69,7 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
   if (p.has("targets")) spec.targets = scenario_file_or_fail(p.node("targets"), spec.folder, "targets file");
   ConfigNode tests = root.child("tests");
   if (tests.size() == 0) tests.fail("a suite needs at least one test");
+  std::set<std::string> taken;  // the vars of the --sets that some test has
   for (size_t k = 0; k < tests.size(); ++k) {
     Params tp = suite_test_table().read(tests.at(k));
     TestEntry e;
@@ -82,9 +85,21 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
     const FileSearch law = find_scenario_file(fs::path(e.scenario).parent_path(), law_file_name(spec.law));
     if (law.found.empty()) p.node("law").fail("test " + e.name + " has " + missing_law_message(spec.law, law));
     e.sets.push_back("law=" + spec.law);
-    for (const auto& s : sets) e.sets.push_back(s);
+    // A var given to the whole suite goes to the tests that have it (a Brazilian test has no confining
+    // stress); a var that no test has is the --set's error, as it is for one scenario.
+    const std::vector<std::string> test_vars = ConfigTree::load_file(e.scenario).child("vars").keys();
+    for (const auto& s : sets) {
+      const std::string var = set_var_name(s.substr(0, s.find('=')));
+      if (var.empty() || std::find(test_vars.begin(), test_vars.end(), var) != test_vars.end()) {
+        e.sets.push_back(s);
+        if (!var.empty()) taken.insert(var);
+      }
+    }
     spec.tests.push_back(e);
   }
+  for (const auto& s : sets)
+    if (const std::string var = set_var_name(s.substr(0, s.find('='))); !var.empty() && !taken.count(var))
+      throw ConfigError(path + ": --set " + s + ": no test of the suite has a var '" + var + "'");
   return spec;
 }
 

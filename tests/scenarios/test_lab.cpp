@@ -190,6 +190,18 @@ TEST_CASE("vars: a value named once and varied with --set", "[config][lab]") {
   CHECK(resolved["phases"][2]["controllers"][0]["stress"].as<std::string>() == "7MPa");
 }
 
+TEST_CASE("vars: a --set of a var the scenario does not have is an error, in a suite one that no test has", "[config][lab]") {
+  auto typo = test::run_cli("check " + ldb + "biaxial.yaml --set vars.confinig=7MPa");
+  CHECK(typo.status == 2);
+  CHECK_THAT(typo.output, Catch::StartsWith(ldb + "biaxial.yaml: --set vars.confinig=7MPa: the scenario has no var 'confinig', expected one of: ") &&
+                              Catch::Contains("confining"));
+  // The suite's uniaxial and Brazilian tests have no confining stress: the var goes to the biaxial tests alone.
+  CHECK(test::run_cli("check " + ldb + "suite.yaml --set vars.confining=7MPa").status == 0);
+  auto none = test::run_cli("check " + ldb + "suite.yaml --set vars.confinig=7MPa");
+  CHECK(none.status == 2);
+  CHECK_THAT(none.output, Catch::StartsWith(ldb + "suite.yaml: --set vars.confinig=7MPa: no test of the suite has a var 'confinig'"));
+}
+
 TEST_CASE("report: a bonded uniaxial test reports ordered marked stresses, its breaks and its pictures", "[e2e][bonds][report]") {
   const YAML::Node rep = run_test("uniaxial.yaml", "report");
   const std::string out = run_dir("report");
