@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The suite on a denser specimen: scenarios/ldb copied to a work folder with the three specimen files' packers
+# frictionless (`packing_contact_law: {friction: 0}`; the installation, the floaters and the tests as shipped), then
+# the shipped jiang_bond set over bond seeds 1-5 on packing 7 (827 discs), as suite_sweep.yaml runs it. About 1.5
+# minutes here, two runs at once.
+#   scenarios/ldb/measured/dense_genesis/run_dense_genesis.sh
+# Writes sweep.md, sweep.csv and specimens.md (each specimen's log lines: its phases' steps, porosity,
+# coordination) beside this script; the work folder is ${TMPDIR:-/tmp}/rockdem_dense_genesis.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$here/../../../..
+rockdem=${ROCKDEM:-$root/build/rockdem}
+work=${TMPDIR:-/tmp}/rockdem_dense_genesis
+rm -rf "$work"
+mkdir -p "$work/ldb"
+cp -r "$root"/scenarios/ldb/*.yaml "$root/scenarios/ldb/laws" "$work/ldb/"
+law='contact_law: {name: linear, modulus: 60 GPa, stiffness_ratio: 2.5, friction: 0.1}'
+for f in specimen.yaml specimen_disc.yaml specimen_disc_circle.yaml; do
+  grep -qx "$law" "$work/ldb/$f" || { echo "$0: $f has no line '$law'" >&2; exit 1; }
+  sed -i "s/^$law\$/&\npacking_contact_law: {friction: 0}/" "$work/ldb/$f"
+done
+cat > "$work/ldb/sweep_dense.yaml" <<'YAML'
+sweep: dense_genesis
+description: The suite on specimens packed without friction, jiang_bond, bond seeds 1-5, packing 7, 827 discs.
+scenario: suite.yaml
+axes:
+  - {key: law, values: [jiang_bond]}
+seeds: ["1", "2", "3", "4", "5"]
+figures: [young_modulus, poisson_ratio, ucs, sigma_ci, sigma_cd, tensile_strength, direct_tensile_strength, friction_angle,
+          cohesion, ucs_to_tensile_ratio]
+YAML
+"$rockdem" sweep "$work/ldb/sweep_dense.yaml" --out "$work/run" --jobs 2 --quiet > /dev/null
+cp "$work/run/sweep.md" "$work/run/sweep.csv" "$here/"
+{
+  echo "# The specimens' genesis (their log.txt)"
+  for log in "$work"/run/specimens/*/log.txt; do
+    echo
+    echo "## $(basename "$(dirname "$log")")"
+    echo
+    grep -E "^phase [a-z_]+: ended|packed [0-9]+ discs|^specimen_report" "$log" | sed 's/^/    /'
+  done
+} > "$here/specimens.md"
+cat "$here/sweep.md" "$here/specimens.md"
