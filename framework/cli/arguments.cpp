@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <thread>
 
 #include "framework/lua_sandbox.hpp"
 
@@ -106,6 +108,15 @@ Args parse_args(int argc, char** argv) {
     bad_usage(where, e.what());
   }
   a.command = app.get_subcommands().front()->get_name();
+  // A thread beyond the cores waits at every step's barrier for one that is not running: two runs of two
+  // threads each on two cores ran 2-9 times slower (scenarios/bench/README.md). The results do not change, so
+  // this warns and goes on. A cluster engine's runs go to other machines' cores.
+  if (const unsigned cores = std::thread::hardware_concurrency(); cores > 0 && a.engine == "local") {
+    const long asked = long(a.threads) * long(a.jobs);
+    if (asked > long(cores))
+      std::fprintf(stderr, "rockdem: warning: %s%d thread%s on %u cores; threads beyond the cores wait on each other at every step (slower, the same results)\n",
+                   a.jobs > 1 ? (std::to_string(a.jobs) + " runs at once × ").c_str() : "", a.threads, a.threads == 1 ? "" : "s", cores);
+  }
   if (lua_instructions > 0) lua::set_scenario_instructions(lua_instructions);
   return a;
 }

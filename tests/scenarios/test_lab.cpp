@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <regex>
+#include <thread>
 #include <numbers>
 
 #include "framework/hdf5_file.hpp"
@@ -200,6 +201,23 @@ TEST_CASE("vars: a --set of a var the scenario does not have is an error, in a s
   auto none = test::run_cli("check " + ldb + "suite.yaml --set vars.confinig=7MPa");
   CHECK(none.status == 2);
   CHECK_THAT(none.output, Catch::StartsWith(ldb + "suite.yaml: --set vars.confinig=7MPa: no test of the suite has a var 'confinig'"));
+}
+
+TEST_CASE("threads: more threads than cores is a warning, the run goes on", "[config][lab]") {
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (cores == 0) {
+    WARN("the machine does not say how many cores it has: nothing to test");
+    return;
+  }
+  const std::string dir = test::temp_dir("threads");
+  const std::string steps = " --set \"phases=[{name: load, stop: {steps: 10}}]\" --out ";
+  auto over = test::run_cli("run " + ldb + "uniaxial.yaml" + small + " --threads " + std::to_string(cores + 1) + steps + dir + "/over");
+  INFO(over.output);
+  CHECK(over.status == 0);
+  CHECK_THAT(over.output, Catch::Contains("warning: " + std::to_string(cores + 1) + " threads on " + std::to_string(cores) + " cores"));
+  auto fits = test::run_cli("run " + ldb + "uniaxial.yaml" + small + " --threads " + std::to_string(cores) + steps + dir + "/fits");
+  CHECK(fits.status == 0);
+  CHECK_THAT(fits.output, !Catch::Contains("warning:"));
 }
 
 TEST_CASE("report: a bonded uniaxial test reports ordered marked stresses, its breaks and its pictures", "[e2e][bonds][report]") {
