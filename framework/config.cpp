@@ -352,11 +352,16 @@ ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std:
   // default): it is an error, naming the vars there are.
   std::vector<std::string> declared;
   std::string declared_text;
-  if (const YAML::Node vars = root["vars"]; vars.IsMap())
-    for (const auto& kv : vars) {
-      declared.push_back(kv.first.as<std::string>());
-      declared_text += (declared_text.empty() ? "" : ", ") + declared.back();
-    }
+  auto declare = [&](const YAML::Node& vars) {
+    declared.clear();
+    declared_text.clear();
+    if (vars.IsMap())
+      for (const auto& kv : vars) {
+        declared.push_back(kv.first.as<std::string>());
+        declared_text += (declared_text.empty() ? "" : ", ") + declared.back();
+      }
+  };
+  declare(root["vars"]);
   for (const std::string& s : sets) {
     auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -372,6 +377,7 @@ ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std:
     } catch (const YAML::Exception& e) {
       throw ConfigError(path + ": --set " + s + ": value is not valid YAML: " + e.msg);
     }
+    if (key == "vars") declare(value);  // the whole block replaced: its names are the ones a later --set may set
     // Walk the dotted path; list elements are addressed by their index ("phases.1.stop.steps").
     YAML::Node cur = root;
     std::string walked;

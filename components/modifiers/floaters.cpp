@@ -56,7 +56,7 @@ class Floaters final : public Modifier {
     std::vector<double> original = p.radius;
     const size_t before = count(sim);
     size_t now = before;
-    int64_t rounds = 0;
+    int64_t rounds = 0, cycled_total = 0, unsettled_rounds = 0;
     std::unique_ptr<Controller> servo = s_.stress > 0 && !circle ? make_servo(sim.scene) : nullptr;
     const double saved_damping = sim.scene.local_damping;
     while (now > 0 && rounds < s_.max_rounds) {
@@ -71,26 +71,38 @@ class Floaters final : public Modifier {
       }
       // To rest, so that the count that follows is of a settled packing (the phase after it then has
       // nothing left to move).
+      // These steps are the modifier's, not the phase's: the log counts them, and says whether a round ended at
+      // `cycles` instead of at rest, so that a genesis's cost and its unsettled rounds are not hidden.
+      int64_t cycled = 0;
+      bool settled = false;
       if (circle && s_.stress > 0) {
         const CircleStressOutcome held = hold_circle_stress(sim, *circle, {s_.stress, s_.equilibrium, 0.01, 1.0, s_.cycles});
         for (double& r : original) r *= held.scale;
         assign_masses(p, ctx_.material, sim.scene.thickness);
+        cycled = held.steps;
+        settled = held.settled;
       } else {
         for (int64_t k = 1; k <= s_.cycles; ++k) {
           sim.step(cs);
+          cycled = k;
           if (k % 100 == 0) {
             const Measures m = measure(sim, StrainReference{});
-            if (m.unbalanced_ratio > 0 && m.unbalanced_ratio < s_.equilibrium && (!servo || servo->relative_error(sim.scene) < 0.01)) break;
+            settled = m.unbalanced_ratio > 0 && m.unbalanced_ratio < s_.equilibrium && (!servo || servo->relative_error(sim.scene) < 0.01);
+            if (settled) break;
           }
         }
       }
+      cycled_total += cycled;
+      unsettled_rounds += !settled;
       if (servo) servo->end(sim.scene);
       for (Vec2& v : p.vel) v = Vec2::Zero();
       std::fill(p.omega.begin(), p.omega.end(), 0.0);
       sim.scene.local_damping = saved_damping;
       now = count(sim);
       sim.log.line("floaters: round " + std::to_string(rounds) + ": " + std::to_string(placed_) + " placed on a circle meeting three neighbours, " +
-                   std::to_string(stepped_) + " grown a step (so far); " + std::to_string(now) + " left");
+                   std::to_string(stepped_) + " grown a step (so far); " + std::to_string(now) + " left; " +
+                   (settled ? "at rest after " + std::to_string(cycled) + " steps"
+                            : "not at rest after " + std::to_string(cycled) + " steps (cycles)"));
     }
     size_t grown = 0;
     double largest = 0, added = 0, solid = 0;
@@ -105,7 +117,9 @@ class Floaters final : public Modifier {
     if (rounds > 0) sim.begin_phase();
     std::ostringstream os;
     os << "floaters: " << before << " discs with fewer than " << s_.min_contacts << " contacts (gap below " << s_.gap
-       << " m) before, " << now << " after " << rounds << " rounds; " << grown << " discs enlarged, by up to "
+       << " m) before, " << now << " after " << rounds << " rounds of " << cycled_total << " steps";
+    if (unsettled_rounds > 0) os << " (" << unsettled_rounds << " of them ended at `cycles`, not at rest)";
+    os << "; " << grown << " discs enlarged, by up to "
        << 100 * largest << " %, the solid area by " << 100 * added / solid << " %";
     sim.log.line(os.str());
   }

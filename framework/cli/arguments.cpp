@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <thread>
+#include <sched.h>
 
 #include "framework/lua_sandbox.hpp"
 
@@ -108,14 +108,15 @@ Args parse_args(int argc, char** argv) {
     bad_usage(where, e.what());
   }
   a.command = app.get_subcommands().front()->get_name();
-  // A thread beyond the cores waits at every step's barrier for one that is not running: two runs of two
-  // threads each on two cores ran 2-9 times slower (scenarios/bench/README.md). The results do not change, so
-  // this warns and goes on. A cluster engine's runs go to other machines' cores.
-  if (const unsigned cores = std::thread::hardware_concurrency(); cores > 0 && a.engine == "local") {
-    const long asked = long(a.threads) * long(a.jobs);
-    if (asked > long(cores))
-      std::fprintf(stderr, "rockdem: warning: %s%d thread%s on %u cores; threads beyond the cores wait on each other at every step (slower, the same results)\n",
-                   a.jobs > 1 ? (std::to_string(a.jobs) + " runs at once × ").c_str() : "", a.threads, a.threads == 1 ? "" : "s", cores);
+  // A thread beyond the cores waits at every step's barrier for one that is not running: on the project's
+  // 2-core machine two runs of two threads at once took 5-9 times one run's time alone (framework/cli/README.md).
+  // One-thread runs beyond the cores only share them, and have no barrier. The results do not change, so this
+  // warns and goes on; a cluster engine's runs go to other machines' cores.
+  if (cpu_set_t allowed; a.threads > 1 && a.engine == "local" && sched_getaffinity(0, sizeof allowed, &allowed) == 0) {
+    const long cores = CPU_COUNT(&allowed), asked = long(a.threads) * long(a.jobs);
+    if (asked > cores)
+      std::fprintf(stderr, "rockdem: warning: %s%d threads on %ld core%s; threads beyond the cores wait on each other at every step (slower, the same results)\n",
+                   a.jobs > 1 ? (std::to_string(a.jobs) + " runs at once × ").c_str() : "", a.threads, cores, cores == 1 ? "" : "s");
   }
   if (lua_instructions > 0) lua::set_scenario_instructions(lua_instructions);
   return a;

@@ -69,7 +69,8 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
   if (p.has("targets")) spec.targets = scenario_file_or_fail(p.node("targets"), spec.folder, "targets file");
   ConfigNode tests = root.child("tests");
   if (tests.size() == 0) tests.fail("a suite needs at least one test");
-  std::set<std::string> taken;  // the vars of the --sets that some test has
+  std::set<std::string> taken;     // the vars of the --sets that some test has
+  std::set<std::string> all_vars;  // every test's, for the message when none has one
   for (size_t k = 0; k < tests.size(); ++k) {
     Params tp = suite_test_table().read(tests.at(k));
     TestEntry e;
@@ -87,7 +88,8 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
     e.sets.push_back("law=" + spec.law);
     // A var given to the whole suite goes to the tests that have it (a Brazilian test has no confining
     // stress); a var that no test has is the --set's error, as it is for one scenario.
-    const std::vector<std::string> test_vars = ConfigTree::load_file(e.scenario).child("vars").keys();
+    const std::vector<std::string> test_vars = ConfigTree::load_file(e.scenario, e.sets).child("vars").keys();
+    for (const auto& v : test_vars) all_vars.insert(v);
     for (const auto& s : sets) {
       const std::string var = set_var_name(s.substr(0, s.find('=')));
       if (var.empty() || std::find(test_vars.begin(), test_vars.end(), var) != test_vars.end()) {
@@ -99,7 +101,12 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
   }
   for (const auto& s : sets)
     if (const std::string var = set_var_name(s.substr(0, s.find('='))); !var.empty() && !taken.count(var))
-      throw ConfigError(path + ": --set " + s + ": no test of the suite has a var '" + var + "'");
+    {
+      std::string known;
+      for (const auto& v : all_vars) known += (known.empty() ? "" : ", ") + v;
+      throw ConfigError(path + ": --set " + s + ": no test of the suite has a var '" + var + "'" +
+                        (known.empty() ? std::string(" (they have no vars)") : ", expected one of: " + known));
+    }
   return spec;
 }
 

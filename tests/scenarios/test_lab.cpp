@@ -5,7 +5,7 @@
 
 #include <cmath>
 #include <regex>
-#include <thread>
+#include <sched.h>
 #include <numbers>
 
 #include "framework/hdf5_file.hpp"
@@ -200,21 +200,29 @@ TEST_CASE("vars: a --set of a var the scenario does not have is an error, in a s
   CHECK(test::run_cli("check " + ldb + "suite.yaml --set vars.confining=7MPa").status == 0);
   auto none = test::run_cli("check " + ldb + "suite.yaml --set vars.confinig=7MPa");
   CHECK(none.status == 2);
-  CHECK_THAT(none.output, Catch::StartsWith(ldb + "suite.yaml: --set vars.confinig=7MPa: no test of the suite has a var 'confinig'"));
+  CHECK_THAT(none.output, Catch::StartsWith(ldb + "suite.yaml: --set vars.confinig=7MPa: no test of the suite has a var 'confinig', expected one of: ") &&
+                             Catch::Contains("confining"));
+  // A scenario without vars, and a whole vars block replaced by one --set: what a later --set may set is the new block's.
+  const std::string bench = std::string(ROCKDEM_TESTS_DIR) + "/../scenarios/bench/granular_10k.yaml";
+  auto bare = test::run_cli("check " + bench + " --set vars.x=1");
+  CHECK(bare.status == 2);
+  CHECK_THAT(bare.output, Catch::Contains("--set vars.x=1: the scenario has no var 'x' (it has no vars)"));
+  CHECK(test::run_cli("check " + bench + " --set \"vars={x: 1}\" --set vars.x=2").status == 0);
+  auto replaced = test::run_cli("check " + ldb + "biaxial.yaml --set \"vars={x: 1}\" --set vars.confining=3MPa");
+  CHECK(replaced.status == 2);
+  CHECK_THAT(replaced.output, Catch::Contains("the scenario has no var 'confining', expected one of: x"));
 }
 
 TEST_CASE("threads: more threads than cores is a warning, the run goes on", "[config][lab]") {
-  const unsigned cores = std::thread::hardware_concurrency();
-  if (cores == 0) {
-    WARN("the machine does not say how many cores it has: nothing to test");
-    return;
-  }
+  cpu_set_t allowed;
+  REQUIRE(sched_getaffinity(0, sizeof allowed, &allowed) == 0);
+  const int cores = CPU_COUNT(&allowed);
   const std::string dir = test::temp_dir("threads");
   const std::string steps = " --set \"phases=[{name: load, stop: {steps: 10}}]\" --out ";
   auto over = test::run_cli("run " + ldb + "uniaxial.yaml" + small + " --threads " + std::to_string(cores + 1) + steps + dir + "/over");
   INFO(over.output);
   CHECK(over.status == 0);
-  CHECK_THAT(over.output, Catch::Contains("warning: " + std::to_string(cores + 1) + " threads on " + std::to_string(cores) + " cores"));
+  CHECK_THAT(over.output, Catch::Contains("warning: " + std::to_string(cores + 1) + " threads on " + std::to_string(cores) + " core"));
   auto fits = test::run_cli("run " + ldb + "uniaxial.yaml" + small + " --threads " + std::to_string(cores) + steps + dir + "/fits");
   CHECK(fits.status == 0);
   CHECK_THAT(fits.output, !Catch::Contains("warning:"));
