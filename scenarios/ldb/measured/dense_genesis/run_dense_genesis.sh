@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The suite on a denser specimen: scenarios/ldb copied to a work folder with the three specimen files' packers
-# frictionless (`packing_contact_law: {friction: 0}`; the installation, the floaters and the tests as shipped), then
+# frictionless (`packing_contact_law: {friction: 0}`; the later phases and the tests as shipped, but the Brazilian
+# disc's installation runs inside its packer, so it is frictionless too), then
 # the shipped jiang_bond set over bond seeds 1-5 on packing 7 (827 discs), as suite_sweep.yaml runs it; and the
 # double flaw of scenarios/flaws at 60 degrees on the 3,308-disc specimen, both laws, seeds 1-5. About 2.5 minutes
 # here, two runs at once.
@@ -53,7 +54,7 @@ cp "$work/flaws_run/sweep.csv" "$here/double_flaw_60_3308.csv"
     echo
     echo "## $(basename "$(dirname "$log")")"
     echo
-    grep -E "^phase [a-z_]+: ended|packed [0-9]+ discs|^specimen_report" "$log" | sed 's/^/    /'
+    { grep -E "^phase [a-z_]+: ended|packed [0-9]+ discs|^floaters: [0-9]|^specimen_report" "$log" || true; } | sed 's/^/    /'
   done
 } > "$here/specimens.md"
 cat "$here/sweep.md" "$here/double_flaw_60_3308.md" "$here/specimens.md"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The friction state of the packing that `install` waits on (3,308 discs, seed 7, two threads; about 2 minutes):
-# the share of contacts at the Coulomb limit through the installation from the FIRE-packed state at 1 MPa; the
+# The friction state of the packing that `install` waits on (3,308 discs, seed 7, two threads; about 1.5 minutes):
+# the share of contacts at the Coulomb limit through an installation from the FIRE-packed state at 1 MPa (its own
+# path: the phase restarts its servo at every save); the
 # installation as shipped, and from the same state with every contact's shear force zeroed; and the whole chain of
 # scenarios/ldb/specimen.yaml with the shipped friction (FIRE) and with the packer's contacts frictionless (damped, then FIRE). Every run is
 # deterministic: the steps are the figures.
@@ -27,7 +28,10 @@ run() {  # folder, then rockdem settings
   "$rockdem" run "$specimen" --threads 2 --quiet --out "$dir" "${size[@]}" "$@" > /dev/null
 }
 runs=$here/slip_runs.csv
-echo "run,phase,steps,reached,porosity,coordination,locked_sxx,locked_syy" > "$runs"
+echo "run,phase,steps,stop,unbalanced_ratio,porosity,coordination,locked_sxx,locked_syy" > "$runs"
+# stop: equilibrium (the phase's equilibrium stop), steps (a step count it was given) or max_steps. The floaters
+# modifier settles the packing after each of its rounds, in steps of its own that the phase does not count: its
+# row (phase floaters_modifier) gives them, and whether every round ended at rest.
 rows() {  # run name, folder: one row per phase of its log, with its specimen.json if it wrote one
   $py - "$1" "$work/$2" >> "$runs" <<'PY'
 import json, os, re, sys
@@ -36,9 +40,12 @@ spec = json.load(open(d + "/specimen.json")) if os.path.exists(d + "/specimen.js
 end = [f"{spec['porosity']:.4f}", f"{spec['coordination']:.3f}", f"{spec['locked_in_stress']['sxx']:.0f}",
        f"{spec['locked_in_stress']['syy']:.0f}"] if spec else ["", "", "", ""]
 for line in open(d + "/log.txt"):
-    m = re.match(r"phase (\w+): ended after (\d+) steps \((\w+)", line)
+    m = re.match(r"phase (\w+): ended after (\d+) steps \((\w+).*unbalanced ratio ([0-9.e+-]+)", line)
     if m:
-        print(",".join([name, m[1], m[2], "yes" if m[3] == "equilibrium" else "no"] + end))
+        print(",".join([name, m[1], m[2], m[3], m[4]] + end))
+    m = re.match(r"floaters: .* after (\d+) rounds of (\d+) steps( \((\d+) of them ended at `cycles`)?", line)
+    if m:
+        print(",".join([name, "floaters_modifier", m[2], "equilibrium" if not m[3] else f"cycles in {m[4]} of {m[1]} rounds", ""] + end))
 PY
 }
 
