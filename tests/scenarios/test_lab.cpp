@@ -211,6 +211,9 @@ TEST_CASE("vars: a --set of a var the scenario does not have is an error, in a s
   auto replaced = test::run_cli("check " + ldb + "biaxial.yaml --set \"vars={x: 1}\" --set vars.confining=3MPa");
   CHECK(replaced.status == 2);
   CHECK_THAT(replaced.output, Catch::Contains("the scenario has no var 'confining', expected one of: x"));
+  // The same two given to a suite: each test gets the block, and then the var the block has.
+  auto suite_block = test::run_cli("check " + ldb + "suite.yaml --set \"vars={x: 1}\" --set vars.x=2");
+  CHECK_THAT(suite_block.output, !Catch::Contains("no test of the suite has a var"));
 }
 
 TEST_CASE("threads: more threads than cores is a warning, the run goes on", "[config][lab]") {
@@ -226,6 +229,10 @@ TEST_CASE("threads: more threads than cores is a warning, the run goes on", "[co
   auto fits = test::run_cli("run " + ldb + "uniaxial.yaml" + small + " --threads " + std::to_string(cores) + steps + dir + "/fits");
   CHECK(fits.status == 0);
   CHECK_THAT(fits.output, !Catch::Contains("warning:"));
+  // One-thread runs beyond the cores share them without a barrier: no warning.
+  auto single = test::run_cli("run " + ldb + "uniaxial.yaml" + small + " --threads 1 --jobs " + std::to_string(cores + 1) + steps + dir + "/single");
+  CHECK(single.status == 0);
+  CHECK_THAT(single.output, !Catch::Contains("warning:"));
 }
 
 TEST_CASE("report: a bonded uniaxial test reports ordered marked stresses, its breaks and its pictures", "[e2e][bonds][report]") {

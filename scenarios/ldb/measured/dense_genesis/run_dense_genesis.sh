@@ -3,8 +3,8 @@
 # frictionless (`packing_contact_law: {friction: 0}`; the later phases and the tests as shipped, but the Brazilian
 # disc's installation runs inside its packer, so it is frictionless too), then
 # the shipped jiang_bond set over bond seeds 1-5 on packing 7 (827 discs), as suite_sweep.yaml runs it; and the
-# double flaw of scenarios/flaws at 60 degrees on the 3,308-disc specimen, both laws, seeds 1-5. About 2.5 minutes
-# here, two runs at once.
+# double flaw of scenarios/flaws at 60 degrees on the 3,308-disc specimen, both laws, seeds 1-5; and, to compare,
+# the shipped 827- and 3,308-disc specimens of packing 7 built as shipped. About 3 minutes here, two runs at once.
 #   scenarios/ldb/measured/dense_genesis/run_dense_genesis.sh
 # Writes sweep.md, sweep.csv, double_flaw_60_3308.md, double_flaw_60_3308.csv and specimens.md (each specimen's
 # log lines: its phases' steps, porosity, coordination) beside this script; the work folder is
@@ -48,9 +48,14 @@ YAML
 "$rockdem" sweep "$work/flaws/double_flaw_60_3308.yaml" --out "$work/flaws_run" --jobs 2 --quiet > /dev/null
 cp "$work/flaws_run/sweep.md" "$here/double_flaw_60_3308.md"
 cp "$work/flaws_run/sweep.csv" "$here/double_flaw_60_3308.csv"
+for size in "0.6mm 0.996mm" "0.3mm 0.498mm"; do
+  read -r r_min r_max <<< "$size"
+  "$rockdem" run "$root/scenarios/ldb/specimen.yaml" --threads 2 --quiet --out "$work/shipped_$r_min" \
+    --set "vars.r_min=$r_min" --set "vars.r_max=$r_max" > /dev/null
+done
 {
-  echo "# The specimens' genesis (their log.txt)"
-  for log in "$work"/run/specimens/*/log.txt "$work"/flaws_run/specimens/*/log.txt; do
+  echo "# The specimens' genesis (their log.txt): packed without friction, then the shipped ones (shipped_*)"
+  for log in "$work"/run/specimens/*/log.txt "$work"/flaws_run/specimens/*/log.txt "$work"/shipped_*/log.txt; do
     echo
     echo "## $(basename "$(dirname "$log")")"
     echo
