@@ -351,15 +351,10 @@ ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std:
   // A --set of a var the file does not declare would change nothing, silently (a misspelt name runs the
   // default): it is an error, naming the vars there are.
   std::vector<std::string> declared;
-  std::string declared_text;
   auto declare = [&](const YAML::Node& vars) {
     declared.clear();
-    declared_text.clear();
     if (vars.IsMap())
-      for (const auto& kv : vars) {
-        declared.push_back(kv.first.as<std::string>());
-        declared_text += (declared_text.empty() ? "" : ", ") + declared.back();
-      }
+      for (const auto& kv : vars) declared.push_back(kv.first.as<std::string>());
   };
   declare(root["vars"]);
   for (const std::string& s : sets) {
@@ -368,9 +363,12 @@ ConfigNode ConfigTree::load_file(const std::string& path, const std::vector<std:
       throw ConfigError(path + ": --set " + s + ": expected key.path=value");
     std::string key = s.substr(0, eq), text = s.substr(eq + 1);
     if (const std::string name = set_var_name(key);
-        !name.empty() && std::find(declared.begin(), declared.end(), name) == declared.end())
+        !name.empty() && std::find(declared.begin(), declared.end(), name) == declared.end()) {
+      std::string known;
+      for (const auto& d : declared) known += (known.empty() ? "" : ", ") + d;
       throw ConfigError(path + ": --set " + s + ": the scenario has no var '" + name + "'" +
-                        (declared.empty() ? std::string(" (it has no vars)") : ", expected one of: " + declared_text));
+                        (known.empty() ? std::string(" (it has no vars)") : ", expected one of: " + known));
+    }
     YAML::Node value;
     try {
       value = YAML::Load(text);

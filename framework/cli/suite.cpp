@@ -87,22 +87,15 @@ SuiteSpec parse_suite(const std::string& path, const std::vector<std::string>& s
     if (law.found.empty()) p.node("law").fail("test " + e.name + " has " + missing_law_message(spec.law, law));
     e.sets.push_back("law=" + spec.law);
     // A var given to the whole suite goes to the tests that have it (a Brazilian test has no confining
-    // stress); a var that no test has is the --set's error, as it is for one scenario.
-    std::vector<std::string> test_vars = ConfigTree::load_file(e.scenario, e.sets).child("vars").keys();
+    // stress); a var that no test has is the --set's error, as it is for one scenario. What a test has is what
+    // the loader leaves it after the command line's other sets, a whole `vars={...}` block among them.
+    std::vector<std::string> with_block = e.sets;
+    for (const auto& s : sets)
+      if (set_var_name(s.substr(0, s.find('='))).empty()) with_block.push_back(s);
+    const std::vector<std::string> test_vars = ConfigTree::load_file(e.scenario, with_block).child("vars").keys();
     for (const auto& v : test_vars) all_vars.insert(v);
     for (const auto& s : sets) {
       const std::string key = s.substr(0, s.find('='));
-      if (key == "vars") {  // a whole block, handed to every test: the vars a later --set may set are its own
-        YAML::Node block;
-        try {
-          block = YAML::Load(s.substr(key.size() + 1));
-        } catch (const YAML::Exception& ex) {
-          throw ConfigError(path + ": --set " + s + ": value is not valid YAML: " + ex.msg);
-        }
-        test_vars.clear();
-        if (block.IsMap())
-          for (const auto& kv : block) test_vars.push_back(kv.first.as<std::string>());
-      }
       const std::string var = set_var_name(key);
       if (var.empty() || std::find(test_vars.begin(), test_vars.end(), var) != test_vars.end()) {
         e.sets.push_back(s);
